@@ -7,7 +7,8 @@
 #include <graspbench/safe_io.hpp>
 #include <graspbench/worker.hpp>
 
-#include <nlohmann/json.hpp>
+#include <graspbench/csv.hpp>
+#include <graspbench/json_io.hpp>
 
 #include <unistd.h>
 
@@ -25,7 +26,7 @@
 
 namespace graspbench {
 
-using nlohmann::json;
+using json = Json;
 
 namespace {
 
@@ -102,16 +103,6 @@ std::string limit_tag(double t) {
   std::ostringstream s;
   s << t;
   return s.str() + "s";
-}
-
-std::string csv_quote(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += "\"\"";
-    else if (c == '\n') out += ' ';
-    else out += c;
-  }
-  return out + "\"";
 }
 
 std::string hostname() {
@@ -280,10 +271,12 @@ PlannerBenchmarkProblem read_planner_benchmark_file(const std::filesystem::path&
   if (map.has("gripper")) p.gripper = load_gripper(map.get_path("gripper"));
   {
     ConfigMap planner = map.get_map("planner");
-    p.planner_plugin = planner.get_string("plugin", "ompl");
+    p.planner_plugin = planner.get_string("plugin");
+    p.planner_entry_param = planner.get_string("entry_param", "");
     p.planner_params_yaml = planner.has("params") ? planner.node("params") : YAML::Node(YAML::NodeType::Map);
-    if (p.planner_params_yaml.IsMap() && p.planner_params_yaml["planner"])
-      throw planner.error("params", "'planner' is set per entry of `planners`, not in the common params");
+    if (!p.planner_entry_param.empty() && p.planner_params_yaml.IsMap() && p.planner_params_yaml[p.planner_entry_param])
+      throw planner.error("params", "'" + p.planner_entry_param +
+                                        "' (entry_param) is set per entry of `planners`, not in the common params");
     planner.finish();
   }
   {
@@ -295,11 +288,15 @@ PlannerBenchmarkProblem read_planner_benchmark_file(const std::filesystem::path&
       if (seq[i].IsScalar()) {
         entry.planner = seq[i].as<std::string>();
         entry.label = entry.planner;
+        if (p.planner_entry_param.empty())
+          throw ConfigError(file, yaml_line(seq[i]), "planners[" + std::to_string(i) + "]", entry.planner,
+                            "a name needs `planner.entry_param`: the parameter of '" + p.planner_plugin +
+                                "' it sets (ompl: planner)");
       } else {
         ConfigMap e(seq[i], file, "planners[" + std::to_string(i) + "]");
         entry.plugin = e.get_string("plugin", p.planner_plugin);
-        entry.planner = e.get_string("planner", "");
-        entry.label = e.get_string("label", entry.planner.empty() ? entry.plugin : entry.planner);
+        entry.label = e.get_string("label", entry.plugin);
+        entry.params_yaml = e.has("params") ? e.get_map("params").yaml() : YAML::Node(YAML::NodeType::Map);
         e.finish();
       }
       if (!labels.insert(entry.label).second)
@@ -337,19 +334,22 @@ PlannerBenchmarkProblem load_planner_benchmark(const std::filesystem::path& file
   p.robot_params = read_params(robot->descriptor.params, ConfigMap(p.robot_params_yaml, file, "robot.params"));
   for (const PlannerEntry& entry : p.planners) {
     const PluginInfo* info = check_kind(entry.plugin, PluginKind::motion_planner, "planners");
-    // Common params apply to the default plugin's entries; other plugins get their defaults.
-    ParamSet params = entry.plugin == p.planner_plugin
-                          ? read_params(info->descriptor.params, ConfigMap(p.planner_params_yaml, file, "planner.params"))
-                          : default_params(info->descriptor.params);
+    // A name: the default plugin with the common params and entry_param set to the name. A
+    // mapping: its plugin with its own params (the common ones too when it is the default plugin).
+    YAML::Node yaml = entry.plugin == p.planner_plugin ? YAML::Clone(p.planner_params_yaml) : YAML::Node(YAML::NodeType::Map);
+    if (entry.params_yaml.IsMap())
+      for (const auto& kv : entry.params_yaml) yaml[kv.first.as<std::string>()] = kv.second;
+    ParamSet params = read_params(info->descriptor.params, ConfigMap(yaml, file, "planner.params"));
     if (!entry.planner.empty()) {
       const auto& specs = info->descriptor.params;
-      auto it = std::find_if(specs.begin(), specs.end(), [](const ParamSpec& s) { return s.name == "planner"; });
+      const std::string& name = p.planner_entry_param;
+      auto it = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == name; });
       if (it == specs.end())
-        throw map.error("planners", "plugin '" + entry.plugin + "' declares no `planner` parameter to set to '" +
-                                        entry.planner + "'");
+        throw map.error("planner", "plugin '" + entry.plugin + "' declares no parameter '" + name +
+                                       "' (entry_param) to set to '" + entry.planner + "'");
       const std::string problem = check_param_value(*it, ParamValue(entry.planner));
       if (!problem.empty()) throw map.error("planners", entry.label + ": " + problem);
-      params.set("planner", entry.planner);
+      params.set(name, entry.planner);
     }
     p.planner_params[entry.label] = params;
   }
@@ -419,15 +419,16 @@ void write_ompl_benchmark_log(const std::filesystem::path& file, const PlannerBe
 }
 
 void write_planner_runs_csv(const std::filesystem::path& file, const std::vector<PlannerRun>& runs) {
-  std::ostringstream out;
-  out << "planner,time_limit_s,run,status,solved,time_s,planning_time_s,simplification_time_s,path_length_rad,"
-         "raw_path_length_rad,waypoints,wall_time_s,message\n";
-  out << std::setprecision(9);
-  for (const auto& r : runs)
-    out << r.planner << ',' << r.time_limit_s << ',' << r.run << ',' << r.status << ',' << (r.solved ? 1 : 0) << ','
-        << r.time_s << ',' << r.planning_time_s << ',' << r.simplification_time_s << ',' << r.path_length_rad << ','
-        << r.raw_path_length_rad << ',' << r.waypoints << ',' << r.wall_time_s << ',' << csv_quote(r.message) << '\n';
-  write_file_atomic(file, out.str());
+  CsvWriter csv(file, {"planner", "time_limit_s", "run", "status", "solved", "time_s", "planning_time_s",
+                       "simplification_time_s", "path_length_rad", "raw_path_length_rad", "waypoints", "wall_time_s",
+                       "message"});
+  for (const auto& r : runs) {
+    csv << r.planner << r.time_limit_s << r.run << r.status << r.solved << r.time_s << r.planning_time_s
+        << r.simplification_time_s << r.path_length_rad << r.raw_path_length_rad << r.waypoints << r.wall_time_s
+        << r.message;
+    csv.end_row();
+  }
+  csv.close();
 }
 
 std::string planner_table_markdown(const PlannerBenchmarkProblem& problem, const std::vector<PlannerRun>& runs) {
@@ -482,11 +483,12 @@ PlannerRun run_from_json(const std::string& line) {
   PlannerRun r;
   r.status = j.at("status").get<std::string>();
   r.solved = r.status == "exact";
-  r.planning_time_s = j.at("planning_time_s").get<double>();
-  r.simplification_time_s = j.at("simplification_time_s").get<double>();
+  r.planning_time_s = real_from_json(j.at("planning_time_s"), "planning_time_s");
+  r.simplification_time_s = real_from_json(j.at("simplification_time_s"), "simplification_time_s");
   r.time_s = r.planning_time_s + r.simplification_time_s;
-  r.path_length_rad = j.at("path_length_rad").get<double>();
-  r.raw_path_length_rad = j.value("raw_path_length_rad", r.path_length_rad);
+  r.path_length_rad = real_from_json(j.at("path_length_rad"), "path_length_rad");
+  r.raw_path_length_rad =
+      j.contains("raw_path_length_rad") ? real_from_json(j["raw_path_length_rad"], "raw_path_length_rad") : r.path_length_rad;
   r.waypoints = j.at("waypoints").get<int>();
   r.message = j.value("message", "");
   // The planner's own report (OMPL plugin diagnostics): param:<name>, property:<name TYPE>,
@@ -527,7 +529,7 @@ std::string run_to_json(const PlanResult& result) {
                                  key.rfind("progress:", 0) == 0))
       diagnostics[key] = value;
   j["diagnostics"] = diagnostics;
-  return j.dump();
+  return json_line(j);
 }
 
 }  // namespace

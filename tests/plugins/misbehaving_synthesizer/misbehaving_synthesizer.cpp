@@ -1,6 +1,7 @@
 // A grasp synthesiser that fails on purpose, to test that the runner survives it:
 // mode segfault | abort | hang | throw | ok (ok returns one grasp at the cloud's centroid).
 #include <graspbench/grasp_synthesizer.hpp>
+#include <graspbench/rng.hpp>
 
 #include <csignal>
 #include <stdexcept>
@@ -28,7 +29,7 @@ class Misbehaving final : public graspbench::GraspSynthesizer {
       if (p.allFinite()) centroid += p.cast<double>(), ++n;
     graspbench::Grasp g;
     g.T_world_grasp.translation() = request.T_world_camera * (centroid / n);
-    g.score = std::uniform_real_distribution<double>(0, 1)(rng);  // seeded: same seed, same score
+    g.score = graspbench::uniform01(rng);  // seeded: same seed, same score
     result.grasps.push_back(g);
     return result;
   }
@@ -37,16 +38,22 @@ class Misbehaving final : public graspbench::GraspSynthesizer {
   std::string mode_;
 };
 
-graspbench::Plugin* create(const graspbench::ParamSet& p) { return new Misbehaving(p.get_string("mode")); }
+struct Config {
+  std::string mode = "ok";
+};
+
+void describe(graspbench::ParamVisitor& v, Config& c) {
+  v.text("mode", c.mode, {"ok", "segfault", "abort", "hang", "throw"}, "How to misbehave.");
+}
+
+graspbench::Plugin* create(const graspbench::ParamSet& p) {
+  return new Misbehaving(graspbench::read_config(describe, p).mode);
+}
 
 graspbench::PluginDescriptor make_descriptor() {
-  graspbench::PluginDescriptor d;
-  d.kind = graspbench::PluginKind::grasp_synthesizer;
-  d.name = "misbehaving_synthesizer";
-  d.summary = "Test plugin that segfaults, aborts, hangs or throws on demand";
-  d.params = {graspbench::string_param("mode", "ok", {"ok", "segfault", "abort", "hang", "throw"}, "How to misbehave.")};
-  d.create = &create;
-  return d;
+  return graspbench::describe_plugin(graspbench::PluginKind::grasp_synthesizer, "misbehaving_synthesizer",
+                                     "Test plugin that segfaults, aborts, hangs or throws on demand", describe,
+                                     &create);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include "ur_ik.hpp"
 
+#include <graspbench/rng.hpp>
 #include <graspbench/error.hpp>
 
 #include <algorithm>
@@ -210,7 +211,7 @@ void SimArm::rebuild_bodies() {
     };
     add_box(g.palm_size_m, Eigen::Vector3d(0, 0, -(g.palm_offset_m + g.palm_size_m.z() / 2)));
     const bool parallel = g.type == GripperType::parallel_jaw;
-    const double half_open = parallel ? g.max_opening_m / 2 : g.r1_m;
+    const double half_open = g.max_opening_m / 2;  // an under-actuated hand's one open pose
     const double length = parallel ? g.finger_depth_m : g.proximal_length_m + g.distal_length_m;
     const double thickness = g.finger_thickness_m;
     const double width = (!parallel && g.width_m > 0) ? g.width_m : g.palm_size_m.x();
@@ -571,7 +572,7 @@ std::vector<JointVector> SimArm::numeric_ik(const Eigen::Isometry3d& T_base_tip,
     JointVector q = seed;
     if (attempt > 0)
       for (int i = 0; i < dof(); ++i)
-        q[i] = std::uniform_real_distribution<double>(limits[i].lower, limits[i].upper)(rng);
+        q[i] = uniform_real(rng, limits[i].lower, limits[i].upper);
     for (int iteration = 0; iteration < 300; ++iteration) {
       const Eigen::Isometry3d T = model_.tip_pose(q);
       Eigen::Matrix<double, 6, 1> error;

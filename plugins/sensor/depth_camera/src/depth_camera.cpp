@@ -3,6 +3,7 @@
 
 #include <graspbench/error.hpp>
 #include <graspbench/params.hpp>
+#include <graspbench/rng.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -158,72 +159,6 @@ void draw_box(Rasterizer& r, Workspace& ws, const Eigen::Vector3d& size, const E
 
 }  // namespace
 
-// ---------------------------------------------------------------------------------------------
-// Standard normal numbers by the ziggurat method (Marsaglia & Tsang 2000, 128 layers): one
-// 64-bit draw per number in ~99 % of cases, no logarithm, about 3x faster than
-// std::normal_distribution, which dominated the cost of a frame. The layer index comes from the
-// low 7 bits and the value from the high 32 bits of the draw, so they are independent (the
-// original's shared bits are its known weakness, Doornik 2005).
-
-namespace {
-
-struct ZigguratTables {
-  double k[128];  // acceptance thresholds on |value bits|
-  double w[128];  // value bits -> x scale
-  double f[128];  // exp(-x^2 / 2) at the layer edges
-  ZigguratTables() {
-    const double m = 2147483648.0;  // 2^31
-    const double vn = 9.91256303526217e-3;
-    double dn = 3.442619855899, tn = dn;
-    const double q = vn / std::exp(-0.5 * dn * dn);
-    k[0] = (dn / q) * m;
-    k[1] = 0.0;
-    w[0] = q / m;
-    w[127] = dn / m;
-    f[0] = 1.0;
-    f[127] = std::exp(-0.5 * dn * dn);
-    for (int i = 126; i >= 1; --i) {
-      dn = std::sqrt(-2.0 * std::log(vn / dn + std::exp(-0.5 * dn * dn)));
-      k[i + 1] = (dn / tn) * m;
-      tn = dn;
-      f[i] = std::exp(-0.5 * dn * dn);
-      w[i] = dn / m;
-    }
-  }
-};
-
-const ZigguratTables& zig() {
-  static const ZigguratTables tables;
-  return tables;
-}
-
-double uniform_open(Rng& rng) { return (static_cast<double>(rng() >> 11) + 0.5) * (1.0 / 9007199254740992.0); }
-
-}  // namespace
-
-double standard_normal(Rng& rng) {
-  const ZigguratTables& t = zig();
-  constexpr double kR = 3.442619855899;  // start of the tail
-  for (;;) {
-    const std::uint64_t u = rng();
-    const int iz = static_cast<int>(u & 127u);
-    const std::int32_t hz = static_cast<std::int32_t>(static_cast<std::uint32_t>(u >> 32));
-    const double x = hz * t.w[iz];
-    if (std::abs(static_cast<double>(hz)) < t.k[iz]) return x;  // inside the layer's rectangle
-    if (iz == 0) {
-      // The tail beyond kR (Marsaglia 1964).
-      double xt, yt;
-      do {
-        xt = -std::log(uniform_open(rng)) / kR;
-        yt = -std::log(uniform_open(rng));
-      } while (yt + yt < xt * xt);
-      return hz > 0 ? kR + xt : -kR - xt;
-    }
-    // The wedge between the rectangle and the curve.
-    if (t.f[iz] + uniform_open(rng) * (t.f[iz - 1] - t.f[iz]) < std::exp(-0.5 * x * x)) return x;
-  }
-}
-
 void rasterize(const Scene& scene, const CameraView& camera, Workspace& ws, RenderStats* stats) {
   const CameraIntrinsics& k = camera.intrinsics;
   const std::size_t pixels = static_cast<std::size_t>(k.width_px) * k.height_px;
@@ -289,7 +224,6 @@ SensorFrame render(const Scene& scene, int camera_index, const NoiseModel& noise
   const double cos_max = std::cos(noise.grazing_max_rad);
   const double cos_start2 = cos_start * cos_start, cos_max2 = cos_max * cos_max;
   const double inv_fx = 1.0 / k.fx_px, inv_fy = 1.0 / k.fy_px;
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (std::uint32_t j = 0; j < k.height_px; ++j) {
     const double yr = (j - k.cy_px) * inv_fy;
     for (std::uint32_t i = 0; i < k.width_px; ++i) {
@@ -314,12 +248,12 @@ SensorFrame render(const Scene& scene, int camera_index, const NoiseModel& noise
           // Linear ramp in angle between grazing_start and grazing_max.
           const double angle = std::acos(std::sqrt(cos2));
           const double p = (angle - noise.grazing_start_rad) / (noise.grazing_max_rad - noise.grazing_start_rad);
-          if (unit(rng) < p) {
+          if (uniform01(rng) < p) {
             ++stats.dropped_grazing;
             continue;
           }
         }
-        if (noise.dropout_probability > 0.0 && unit(rng) < noise.dropout_probability) {
+        if (noise.dropout_probability > 0.0 && uniform01(rng) < noise.dropout_probability) {
           ++stats.dropped_random;
           continue;
         }
@@ -357,38 +291,34 @@ SensorFrame render(const Scene& scene, int camera_index, const NoiseModel& noise
   return frame;
 }
 
-std::vector<ParamSpec> param_specs() {
-  const NoiseModel n;
-  return {
-      bool_param("noise_enabled", n.enabled,
-                 "false renders ideal depths (no Gaussian noise, quantisation or random dropout)"),
-      real_param("sigma_a_m", n.sigma_a_m, "m", 0.0, 0.1,
-                 "constant term of the axial noise sigma(z) = a + b z^2 (fit of Nguyen et al. 2012, Kinect v1)"),
-      real_param("sigma_b_per_m", n.sigma_b_per_m, "1/m", 0.0, 0.1,
-                 "quadratic term b of the axial noise sigma(z) = a + b z^2 (fit of Nguyen et al. 2012)"),
-      real_param("baseline_m", n.baseline_m, "m", 0.0, 1.0,
-                 "projector-camera baseline for disparity quantisation (Xtion Pro Live / Kinect v1: 75 mm)"),
-      real_param("disparity_step_px", n.disparity_step_px, "px", 0.0, 10.0,
-                 "disparity quantisation step (1/8 px sub-pixel disparity of PrimeSense sensors); 0 disables"),
-      real_param("grazing_start_rad", n.grazing_start_rad, "rad", 0.0, M_PI / 2,
-                 "incidence angle where grazing dropout starts (70 deg)"),
-      real_param("grazing_max_rad", n.grazing_max_rad, "rad", 0.0, M_PI / 2,
-                 "incidence angle beyond which no point returns (85 deg)"),
-      real_param("dropout_probability", n.dropout_probability, "", 0.0, 1.0,
-                 "probability that any valid pixel drops out (speckle); 0 by default"),
-  };
+namespace {
+// Every parameter once; the default is NoiseModel's initialiser.
+void describe(ParamVisitor& v, NoiseModel& n) {
+  v.boolean("noise_enabled", n.enabled,
+            "false renders ideal depths (no Gaussian noise, quantisation or random dropout); the hard "
+            "grazing-angle cutoff, the range limits and transparency still apply");
+  v.real("sigma_a_m", n.sigma_a_m, "m", 0.0, 0.1,
+         "constant term of the axial noise sigma(z) = a + b z^2 (fit of Nguyen et al. 2012, Kinect v1: "
+         "1.2 mm + 1.9 mm (z - 0.4 m)^2 / m^2 over 0.5-1.5 m)");
+  v.real("sigma_b_per_m", n.sigma_b_per_m, "1/m", 0.0, 0.1,
+         "quadratic term b of the axial noise sigma(z) = a + b z^2 (fit of Nguyen et al. 2012)");
+  v.real("baseline_m", n.baseline_m, "m", 0.0, 1.0,
+         "projector-camera baseline for disparity quantisation (Xtion Pro Live / Kinect v1: 75 mm)");
+  v.real("disparity_step_px", n.disparity_step_px, "px", 0.0, 10.0,
+         "disparity quantisation step (1/8 px sub-pixel disparity of PrimeSense sensors); 0 disables");
+  v.real("grazing_start_rad", n.grazing_start_rad, "rad", 0.0, M_PI / 2,
+         "incidence angle where grazing dropout starts, ramping linearly to certain (70 deg)");
+  v.real("grazing_max_rad", n.grazing_max_rad, "rad", 0.0, M_PI / 2,
+         "incidence angle beyond which no point returns (85 deg)");
+  v.real("dropout_probability", n.dropout_probability, "", 0.0, 1.0,
+         "probability that any valid pixel drops out (speckle, absorption); 0 by default");
 }
+}  // namespace
+
+std::vector<ParamSpec> param_specs() { return graspbench::param_specs(describe); }
 
 NoiseModel noise_from_params(const ParamSet& params) {
-  NoiseModel n;
-  n.enabled = params.get_bool("noise_enabled");
-  n.sigma_a_m = params.get_real("sigma_a_m");
-  n.sigma_b_per_m = params.get_real("sigma_b_per_m");
-  n.baseline_m = params.get_real("baseline_m");
-  n.disparity_step_px = params.get_real("disparity_step_px");
-  n.grazing_start_rad = params.get_real("grazing_start_rad");
-  n.grazing_max_rad = params.get_real("grazing_max_rad");
-  n.dropout_probability = params.get_real("dropout_probability");
+  const NoiseModel n = read_config(describe, params);
   if (n.grazing_max_rad < n.grazing_start_rad) {
     throw Error("depth_camera: grazing_max_rad (" + std::to_string(n.grazing_max_rad) +
                 ") must not be less than grazing_start_rad (" + std::to_string(n.grazing_start_rad) + ")");
