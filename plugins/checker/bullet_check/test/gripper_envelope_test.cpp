@@ -98,17 +98,17 @@ void expect_cshape_envelope(const std::string& name) {
   const GripperModel g = shipped(name);
   const auto boxes = boxes_of(g);
   const double reach = g.proximal_length_m + g.distal_length_m - g.palm_offset_m;
-  const Envelope env{{-0.5 * g.palm_size_m.x(), -(g.r1_m + g.finger_thickness_m), -g.palm_offset_m - g.palm_size_m.z()},
-                     {0.5 * g.palm_size_m.x(), g.r1_m + g.finger_thickness_m, reach}};
+  const Envelope env{{-0.5 * g.palm_size_m.x(), -((0.5 * g.max_opening_m) + g.finger_thickness_m), -g.palm_offset_m - g.palm_size_m.z()},
+                     {0.5 * g.palm_size_m.x(), (0.5 * g.max_opening_m) + g.finger_thickness_m, reach}};
   render(g.name, boxes, env);
   const auto palm = bounds(boxes[0]);
-  EXPECT_GE(palm.max().y(), g.r1_m + 0.5 * g.finger_thickness_m) << name << ": the palm carries the +y hinge";
-  EXPECT_LE(palm.min().y(), -(g.r1_m + 0.5 * g.finger_thickness_m)) << name << ": the palm carries the -y hinge";
+  EXPECT_GE(palm.max().y(), (0.5 * g.max_opening_m) + 0.5 * g.finger_thickness_m) << name << ": the palm carries the +y hinge";
+  EXPECT_LE(palm.min().y(), -((0.5 * g.max_opening_m) + 0.5 * g.finger_thickness_m)) << name << ": the palm carries the -y hinge";
   double tip = -1;
   for (std::size_t i = 1; i < boxes.size(); ++i) {
     const auto a = bounds(boxes[i]);
-    EXPECT_GE(std::min(std::abs(a.min().y()), std::abs(a.max().y())), g.r1_m - 1e-6) << name << " " << boxes[i].name;
-    EXPECT_LE(std::max(std::abs(a.min().y()), std::abs(a.max().y())), g.r1_m + g.finger_thickness_m + 1e-6);
+    EXPECT_GE(std::min(std::abs(a.min().y()), std::abs(a.max().y())), (0.5 * g.max_opening_m) - 1e-6) << name << " " << boxes[i].name;
+    EXPECT_LE(std::max(std::abs(a.min().y()), std::abs(a.max().y())), (0.5 * g.max_opening_m) + g.finger_thickness_m + 1e-6);
     EXPECT_LE(a.sizes().x(), g.width_m + 1e-6);
     tip = std::max(tip, a.max().z());
   }
