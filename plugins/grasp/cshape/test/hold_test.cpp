@@ -22,7 +22,8 @@ GraspResult run(const PointCloud& cloud, const CShapeConfig& config, std::uint64
   Model model;
   model.config = config;
   const auto g = synthetic::test_gripper();
-  model.dims = {g.r1_m, g.r2_m, g.width_m};
+  const auto d = synthetic::test_dims();
+  model.dims = {d.r1_m, d.r2_m, d.width_m};
   Workspace ws;
   GraspRequest req;
   req.object_cloud_camera = &cloud;
