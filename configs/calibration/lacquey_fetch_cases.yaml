@@ -24,7 +24,7 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.0000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.08800], approach: [0.00000, 0.00000, -1.00000], closing: [0.00000, 1.00000, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "top-down fingertip grasp, C centre 12.0 mm below the top, 80.0 mm across in the 100.0 mm opening (10.0 mm a side); palm face 43.0 mm above the top, open fingertips 43.0 mm above the table; force: capacity 36.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 6.1x; fingertips meet the sides at 43.5 mm height, 56.5 mm below the top (finger tilt 0.10 rad); torsion about the closing axis: 0.360 N m vs tug moment 0.017 N m = 21.0x"
   - id: lq_cylinder_top_x_d12_yaw0.0
@@ -52,7 +52,7 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.0000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.08000], approach: [0.00000, 0.00000, -1.00000], closing: [0.00000, 1.00000, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "top-down fingertip grasp, C centre 20.0 mm below the top, 80.0 mm across in the 100.0 mm opening (10.0 mm a side); palm face 35.0 mm above the top, open fingertips 35.0 mm above the table; force: capacity 36.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 6.1x; fingertips meet the sides at 35.5 mm height, 64.5 mm below the top (finger tilt 0.10 rad); torsion about the closing axis: 0.360 N m vs tug moment 0.038 N m = 9.4x"
   - id: lq_cylinder_top_x_d20_yaw0.0
@@ -80,7 +80,7 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.0000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.07500], approach: [0.00000, 0.00000, -1.00000], closing: [0.00000, 1.00000, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "top-down fingertip grasp, C centre 25.0 mm below the top, 80.0 mm across in the 100.0 mm opening (10.0 mm a side); palm face 30.0 mm above the top, open fingertips 30.0 mm above the table; force: capacity 36.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 6.1x; fingertips meet the sides at 30.5 mm height, 69.5 mm below the top (finger tilt 0.10 rad); torsion about the closing axis: 0.360 N m vs tug moment 0.051 N m = 7.0x"
   - id: lq_cylinder_top_x_d25_yaw0.0
@@ -108,7 +108,7 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.0000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.07000], approach: [0.00000, 0.00000, -1.00000], closing: [0.00000, 1.00000, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "top-down fingertip grasp, C centre 30.0 mm below the top, 80.0 mm across in the 100.0 mm opening (10.0 mm a side); palm face 25.0 mm above the top, open fingertips 25.0 mm above the table; force: capacity 36.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 6.1x; fingertips meet the sides at 25.5 mm height, 74.5 mm below the top (finger tilt 0.10 rad); torsion about the closing axis: 0.360 N m vs tug moment 0.064 N m = 5.6x"
   - id: lq_cylinder_top_x_d30_yaw0.0
@@ -136,7 +136,7 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.0000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.06500], approach: [0.00000, 0.00000, -1.00000], closing: [0.00000, 1.00000, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "top-down fingertip grasp, C centre 35.0 mm below the top, 80.0 mm across in the 100.0 mm opening (10.0 mm a side); palm face 20.0 mm above the top, open fingertips 20.0 mm above the table; force: capacity 36.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 6.1x; fingertips meet the sides at 20.5 mm height, 79.5 mm below the top (finger tilt 0.10 rad); torsion about the closing axis: 0.360 N m vs tug moment 0.078 N m = 4.6x"
   - id: lq_cylinder_top_x_d35_yaw0.0
@@ -164,7 +164,7 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.0000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.06000], approach: [0.00000, 0.00000, -1.00000], closing: [0.00000, 1.00000, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "top-down fingertip grasp, C centre 40.0 mm below the top, 80.0 mm across in the 100.0 mm opening (10.0 mm a side); palm face 15.0 mm above the top, open fingertips 15.0 mm above the table; force: capacity 36.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 6.1x; fingertips meet the sides at 15.5 mm height, 84.5 mm below the top (finger tilt 0.10 rad); torsion about the closing axis: 0.360 N m vs tug moment 0.091 N m = 4.0x"
   - id: lq_cylinder_top_x_d40_yaw0.0
@@ -248,7 +248,7 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.6000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.08800], approach: [0.00000, 0.00000, -1.00000], closing: [-0.56464, 0.82534, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "top-down fingertip grasp, C centre 12.0 mm below the top, 80.0 mm across in the 100.0 mm opening (10.0 mm a side); palm face 43.0 mm above the top, open fingertips 43.0 mm above the table; force: capacity 36.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 6.1x; fingertips meet the sides at 43.5 mm height, 56.5 mm below the top (finger tilt 0.10 rad); torsion about the closing axis: 0.360 N m vs tug moment 0.017 N m = 21.0x"
   - id: lq_cylinder_top_x_d12_yaw0.6
@@ -276,7 +276,7 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.6000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.08000], approach: [0.00000, 0.00000, -1.00000], closing: [-0.56464, 0.82534, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "top-down fingertip grasp, C centre 20.0 mm below the top, 80.0 mm across in the 100.0 mm opening (10.0 mm a side); palm face 35.0 mm above the top, open fingertips 35.0 mm above the table; force: capacity 36.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 6.1x; fingertips meet the sides at 35.5 mm height, 64.5 mm below the top (finger tilt 0.10 rad); torsion about the closing axis: 0.360 N m vs tug moment 0.038 N m = 9.4x"
   - id: lq_cylinder_top_x_d20_yaw0.6
@@ -304,7 +304,7 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.6000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.07500], approach: [0.00000, 0.00000, -1.00000], closing: [-0.56464, 0.82534, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "top-down fingertip grasp, C centre 25.0 mm below the top, 80.0 mm across in the 100.0 mm opening (10.0 mm a side); palm face 30.0 mm above the top, open fingertips 30.0 mm above the table; force: capacity 36.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 6.1x; fingertips meet the sides at 30.5 mm height, 69.5 mm below the top (finger tilt 0.10 rad); torsion about the closing axis: 0.360 N m vs tug moment 0.051 N m = 7.0x"
   - id: lq_cylinder_top_x_d25_yaw0.6
@@ -332,7 +332,7 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.6000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.07000], approach: [0.00000, 0.00000, -1.00000], closing: [-0.56464, 0.82534, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "top-down fingertip grasp, C centre 30.0 mm below the top, 80.0 mm across in the 100.0 mm opening (10.0 mm a side); palm face 25.0 mm above the top, open fingertips 25.0 mm above the table; force: capacity 36.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 6.1x; fingertips meet the sides at 25.5 mm height, 74.5 mm below the top (finger tilt 0.10 rad); torsion about the closing axis: 0.360 N m vs tug moment 0.064 N m = 5.6x"
   - id: lq_cylinder_top_x_d30_yaw0.6
@@ -360,7 +360,7 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.6000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.06500], approach: [0.00000, 0.00000, -1.00000], closing: [-0.56464, 0.82534, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "top-down fingertip grasp, C centre 35.0 mm below the top, 80.0 mm across in the 100.0 mm opening (10.0 mm a side); palm face 20.0 mm above the top, open fingertips 20.0 mm above the table; force: capacity 36.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 6.1x; fingertips meet the sides at 20.5 mm height, 79.5 mm below the top (finger tilt 0.10 rad); torsion about the closing axis: 0.360 N m vs tug moment 0.078 N m = 4.6x"
   - id: lq_cylinder_top_x_d35_yaw0.6
@@ -388,7 +388,7 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.6000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.06000], approach: [0.00000, 0.00000, -1.00000], closing: [-0.56464, 0.82534, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "top-down fingertip grasp, C centre 40.0 mm below the top, 80.0 mm across in the 100.0 mm opening (10.0 mm a side); palm face 15.0 mm above the top, open fingertips 15.0 mm above the table; force: capacity 36.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 6.1x; fingertips meet the sides at 15.5 mm height, 84.5 mm below the top (finger tilt 0.10 rad); torsion about the closing axis: 0.360 N m vs tug moment 0.091 N m = 4.0x"
   - id: lq_cylinder_top_x_d40_yaw0.6
@@ -507,7 +507,7 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.0000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.06000], approach: [1.00000, 0.00000, 0.00000], closing: [0.00000, 1.00000, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "horizontal wrap at 60.0 mm on the axis, 80.0 mm across in the 100.0 mm opening (10.0 mm a side); palm face 25.0 mm behind the object, open fingertips 45.0 mm beyond the axis (object half-depth 30.0 mm), palm bottom 15.0 mm, finger bottom 40.0 mm above the table; the distal phalanges close behind the axis, caging the object in the closing plane; force: capacity 36.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 6.1x; torsion about the closing axis: 0.720 N m vs tug moment 0.029 N m = 24.5x"
   - id: lq_cylinder_side_z60_az0.00_yaw0.3
@@ -528,7 +528,7 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.0000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.07000], approach: [1.00000, 0.00000, 0.00000], closing: [0.00000, 1.00000, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "horizontal wrap at 70.0 mm on the axis, 80.0 mm across in the 100.0 mm opening (10.0 mm a side); palm face 25.0 mm behind the object, open fingertips 45.0 mm beyond the axis (object half-depth 30.0 mm), palm bottom 25.0 mm, finger bottom 50.0 mm above the table; the distal phalanges close behind the axis, caging the object in the closing plane; force: capacity 36.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 6.1x; torsion about the closing axis: 0.720 N m vs tug moment 0.059 N m = 12.2x"
   - id: lq_cylinder_side_z70_az0.00_yaw0.3
@@ -549,7 +549,7 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.0000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.08500], approach: [1.00000, 0.00000, 0.00000], closing: [0.00000, 1.00000, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "horizontal wrap at 85.0 mm on the axis, 80.0 mm across in the 100.0 mm opening (10.0 mm a side); palm face 25.0 mm behind the object, open fingertips 45.0 mm beyond the axis (object half-depth 30.0 mm), palm bottom 40.0 mm, finger bottom 65.0 mm above the table; the distal phalanges close behind the axis, caging the object in the closing plane; force: capacity 36.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 6.1x; torsion about the closing axis: 0.630 N m vs tug moment 0.096 N m = 6.6x"
   - id: lq_cylinder_side_z85_az0.00_yaw0.3

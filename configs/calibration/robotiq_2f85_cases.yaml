@@ -570,14 +570,14 @@ cases:
     object: bottle
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.0000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.06000], approach: [1.00000, 0.00000, 0.00000], closing: [0.00000, 1.00000, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "horizontal wrap at 60.0 mm on the axis, 65.0 mm across in the 85.0 mm opening (10.0 mm a side); palm face 12.5 mm behind the object, open fingertips 50.0 mm beyond the axis (object half-depth 32.5 mm), palm bottom 22.5 mm, finger bottom 49.0 mm above the table; the distal phalanges close behind the axis, caging the object in the closing plane; force: capacity 282.0 N (mu x grip) vs <= 10.2 N (weight + one-weight tug) = 27.6x; torsion about the closing axis: 3.102 N m vs tug moment 0.130 N m = 23.9x"
   - id: 2f_bottle_side_z100_az0.00_yaw0.0
     object: bottle
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.0000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.10000], approach: [1.00000, 0.00000, 0.00000], closing: [0.00000, 1.00000, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "horizontal wrap at 100.0 mm on the axis, 65.0 mm across in the 85.0 mm opening (10.0 mm a side); palm face 12.5 mm behind the object, open fingertips 50.0 mm beyond the axis (object half-depth 32.5 mm), palm bottom 62.5 mm, finger bottom 89.0 mm above the table; the distal phalanges close behind the axis, caging the object in the closing plane; force: capacity 282.0 N (mu x grip) vs <= 10.2 N (weight + one-weight tug) = 27.6x; torsion about the closing axis: 3.102 N m vs tug moment 0.074 N m = 41.9x"
   - id: 2f_chips_can_side_z60_az0.00_yaw0.0
@@ -717,14 +717,14 @@ cases:
     object: bottle
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.0000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.06000], approach: [0.00000, 1.00000, 0.00000], closing: [-1.00000, 0.00000, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "horizontal wrap at 60.0 mm on the axis, 65.0 mm across in the 85.0 mm opening (10.0 mm a side); palm face 12.5 mm behind the object, open fingertips 50.0 mm beyond the axis (object half-depth 32.5 mm), palm bottom 22.5 mm, finger bottom 49.0 mm above the table; the distal phalanges close behind the axis, caging the object in the closing plane; force: capacity 282.0 N (mu x grip) vs <= 10.2 N (weight + one-weight tug) = 27.6x; torsion about the closing axis: 3.102 N m vs tug moment 0.130 N m = 23.9x"
   - id: 2f_bottle_side_z100_az1.57_yaw0.0
     object: bottle
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.0000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.10000], approach: [0.00000, 1.00000, 0.00000], closing: [-1.00000, 0.00000, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "horizontal wrap at 100.0 mm on the axis, 65.0 mm across in the 85.0 mm opening (10.0 mm a side); palm face 12.5 mm behind the object, open fingertips 50.0 mm beyond the axis (object half-depth 32.5 mm), palm bottom 62.5 mm, finger bottom 89.0 mm above the table; the distal phalanges close behind the axis, caging the object in the closing plane; force: capacity 282.0 N (mu x grip) vs <= 10.2 N (weight + one-weight tug) = 27.6x; torsion about the closing axis: 3.102 N m vs tug moment 0.074 N m = 41.9x"
   - id: 2f_chips_can_side_z60_az1.57_yaw0.0

@@ -157,14 +157,14 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.0000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.06000], approach: [0.00000, 0.00000, -1.00000], closing: [1.00000, 0.00000, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "top-down fingertip grasp, C centre 40.0 mm below the top, 60.0 mm across in the 155.0 mm opening (47.5 mm a side); palm face 40.0 mm above the top, open fingertips 12.0 mm above the table; force: capacity 72.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 12.2x; fingertips meet the sides at 21.1 mm height, 78.9 mm below the top (finger tilt 0.38 rad); torsion about the closing axis: 1.440 N m vs tug moment 0.076 N m = 19.0x"
   - id: 3f_box_top_y_d40_yaw0.0
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.0000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.06000], approach: [0.00000, 0.00000, -1.00000], closing: [0.00000, 1.00000, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "top-down fingertip grasp, C centre 40.0 mm below the top, 80.0 mm across in the 155.0 mm opening (37.5 mm a side); palm face 40.0 mm above the top, open fingertips 12.0 mm above the table; force: capacity 72.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 12.2x; fingertips meet the sides at 17.6 mm height, 82.4 mm below the top (finger tilt 0.30 rad); torsion about the closing axis: 1.080 N m vs tug moment 0.085 N m = 12.7x"
   - id: 3f_cylinder_top_x_d40_yaw0.0
@@ -381,14 +381,14 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.6000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.06000], approach: [0.00000, 0.00000, -1.00000], closing: [0.82534, 0.56464, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "top-down fingertip grasp, C centre 40.0 mm below the top, 60.0 mm across in the 155.0 mm opening (47.5 mm a side); palm face 40.0 mm above the top, open fingertips 12.0 mm above the table; force: capacity 72.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 12.2x; fingertips meet the sides at 21.1 mm height, 78.9 mm below the top (finger tilt 0.38 rad); torsion about the closing axis: 1.440 N m vs tug moment 0.076 N m = 19.0x"
   - id: 3f_box_top_y_d40_yaw0.6
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.6000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.06000], approach: [0.00000, 0.00000, -1.00000], closing: [-0.56464, 0.82534, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "top-down fingertip grasp, C centre 40.0 mm below the top, 80.0 mm across in the 155.0 mm opening (37.5 mm a side); palm face 40.0 mm above the top, open fingertips 12.0 mm above the table; force: capacity 72.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 12.2x; fingertips meet the sides at 17.6 mm height, 82.4 mm below the top (finger tilt 0.30 rad); torsion about the closing axis: 1.080 N m vs tug moment 0.085 N m = 12.7x"
   - id: 3f_cylinder_top_x_d40_yaw0.6
@@ -549,21 +549,21 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.0000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.08500], approach: [1.00000, 0.00000, 0.00000], closing: [0.00000, 1.00000, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "horizontal wrap at 85.0 mm on the axis, 80.0 mm across in the 155.0 mm opening (37.5 mm a side); palm face 50.0 mm behind the object, open fingertips 48.0 mm beyond the axis (object half-depth 30.0 mm), palm bottom 10.0 mm, finger bottom 42.5 mm above the table; the distal phalanges close behind the axis, caging the object in the closing plane; force: capacity 72.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 12.2x; torsion about the closing axis: 2.070 N m vs tug moment 0.063 N m = 33.1x"
   - id: 3f_cylinder_side_z85_az0.00_yaw0.3
     object: cylinder
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.3000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.08500], approach: [0.95534, 0.29552, 0.00000], closing: [-0.29552, 0.95534, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "horizontal wrap at 85.0 mm on the axis, 60.0 mm across in the 155.0 mm opening (47.5 mm a side); palm face 50.0 mm behind the object, open fingertips 48.0 mm beyond the axis (object half-depth 30.0 mm), palm bottom 10.0 mm, finger bottom 42.5 mm above the table; the distal phalanges close behind the axis, caging the object in the closing plane; force: capacity 72.0 N (mu x grip) vs <= 6.7 N (weight + one-weight tug) = 10.8x; torsion about the closing axis: 2.790 N m vs tug moment 0.071 N m = 39.4x"
   - id: 3f_can_side_z85_az0.00_yaw0.3
     object: can
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.3000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.08500], approach: [0.95534, 0.29552, 0.00000], closing: [-0.29552, 0.95534, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "horizontal wrap at 85.0 mm on the axis, 66.0 mm across in the 155.0 mm opening (44.5 mm a side); palm face 47.0 mm behind the object, open fingertips 48.0 mm beyond the axis (object half-depth 33.0 mm), palm bottom 10.0 mm, finger bottom 42.5 mm above the table; the distal phalanges close behind the axis, caging the object in the closing plane; force: capacity 60.0 N (mu x grip) vs <= 7.1 N (weight + one-weight tug) = 8.5x; torsion about the closing axis: 2.385 N m vs tug moment 0.079 N m = 30.2x"
   - id: 3f_bottle_side_z60_az0.00_yaw0.0
@@ -696,21 +696,21 @@ cases:
     object: box
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.0000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.08500], approach: [0.00000, 1.00000, 0.00000], closing: [-1.00000, 0.00000, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "horizontal wrap at 85.0 mm on the axis, 60.0 mm across in the 155.0 mm opening (47.5 mm a side); palm face 40.0 mm behind the object, open fingertips 48.0 mm beyond the axis (object half-depth 40.0 mm), palm bottom 10.0 mm, finger bottom 42.5 mm above the table; the distal phalanges close behind the axis, caging the object in the closing plane; force: capacity 72.0 N (mu x grip) vs <= 5.9 N (weight + one-weight tug) = 12.2x; torsion about the closing axis: 2.070 N m vs tug moment 0.063 N m = 33.1x"
   - id: 3f_cylinder_side_z85_az1.57_yaw0.3
     object: cylinder
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.3000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.08500], approach: [-0.29552, 0.95534, 0.00000], closing: [-0.95534, -0.29552, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "horizontal wrap at 85.0 mm on the axis, 60.0 mm across in the 155.0 mm opening (47.5 mm a side); palm face 50.0 mm behind the object, open fingertips 48.0 mm beyond the axis (object half-depth 30.0 mm), palm bottom 10.0 mm, finger bottom 42.5 mm above the table; the distal phalanges close behind the axis, caging the object in the closing plane; force: capacity 72.0 N (mu x grip) vs <= 6.7 N (weight + one-weight tug) = 10.8x; torsion about the closing axis: 2.790 N m vs tug moment 0.071 N m = 39.4x"
   - id: 3f_can_side_z85_az1.57_yaw0.3
     object: can
     object_pose: {xyz: [0.5, 0.0, 0.0], rpy: [0.0, 0.0, 0.3000]}
     grasp: {centre_m: [0.50000, 0.00000, 0.08500], approach: [-0.29552, 0.95534, 0.00000], closing: [-0.95534, -0.29552, 0.00000]}
-    class: hold
+    class: borderline
     expect: [success]
     why: "horizontal wrap at 85.0 mm on the axis, 66.0 mm across in the 155.0 mm opening (44.5 mm a side); palm face 47.0 mm behind the object, open fingertips 48.0 mm beyond the axis (object half-depth 33.0 mm), palm bottom 10.0 mm, finger bottom 42.5 mm above the table; the distal phalanges close behind the axis, caging the object in the closing plane; force: capacity 60.0 N (mu x grip) vs <= 7.1 N (weight + one-weight tug) = 8.5x; torsion about the closing axis: 2.385 N m vs tug moment 0.079 N m = 30.2x"
   - id: 3f_bottle_side_z60_az1.57_yaw0.0

@@ -11,7 +11,9 @@
 //   against gravity plus the worst tug of the protocol (one weight along ACRONYM's directions);
 // - torsion: the contact patch's torsional friction about the closing axis against the tugs'
 //   moment about the patch (a flat patch: 2/3 mu N r_eq; a line of length L: mu N L / 4).
-// A grasp is a clear hold when every clearance is >= 10 mm (twice the pose noise), the force margin >= 3 and the
+// A grasp is a clear hold when every clearance is >= 10 mm (twice the pose noise; to the table,
+// and an under-actuated hand's fingertips to the object, two deviations of the noise at the point
+// concerned, noise_clearance_m), the force margin >= 3 and the
 // torsion margin >= 2; a clear failure when the geometry forbids the grasp (too wide, through
 // the table or the object, nothing between the fingers); borderline otherwise. Nothing here
 // depends on what a simulator reports.
@@ -40,6 +42,19 @@ constexpr double kG = 9.81;
 // Clearance of a clear case [m]: twice the suite's pose noise (sigma 5 mm), so a clear hold
 // stays clear under the noise trials in most draws.
 constexpr double kClear = 0.010 - 1e-9;
+// The suite's pose noise (configs/calibration/suite.yaml): offset per axis [m], rotation per
+// grasp axis [rad].
+constexpr double kNoiseSigmaM = 0.005;
+constexpr double kNoiseSigmaRad = 0.05;
+
+/// Clearance of a clear case for a gripper point `lever_m` from the grasp centre [m]: the
+/// noise's rotation moves that point by about sigma_rad x lever on top of the offset, so the
+/// clearance is two standard deviations of both together (one-sided: the point stays clear in
+/// 97.7 % of draws), never below kClear. A 155 mm hand's open fingertips (77.5 mm out) need
+/// 12.4 mm; a fingertip 45 mm ahead of the centre, 11.0 mm.
+double noise_clearance_m(double lever_m) {
+  return std::max(kClear, 2.0 * std::hypot(kNoiseSigmaM, kNoiseSigmaRad * lever_m));
+}
 constexpr double kForceMargin = 3.0;   // friction capacity / load of a clear hold [-]
 constexpr double kTorsionMargin = 2.0; // torsional capacity / tug moment of a clear hold [-]
 
@@ -303,7 +318,8 @@ class Generator {
       v.why << (spans ? "; the pads span the equator: point contacts on the line through the centre, so the tugs "
                         "exert no moment about it"
                       : "; the pads do not span the equator: they squeeze the sphere out");
-      settle(v, "dropped", false, !spans || side_clear < kClear || palm_face - o.h < kClear || tip < kClear, mf,
+      settle(v, "dropped", false,
+             !spans || side_clear < kClear || palm_face - o.h < kClear || tip < noise_clearance_m(0.5 * W), mf,
              demand == 0 ? 1e9 : 0);
       return;
     }
@@ -318,7 +334,7 @@ class Generator {
     }
     const double mt = demand > 1e-9 ? cap / demand : 1e9;
     torsion_text(v, cap, demand, mt);
-    const bool marginal = side_clear < kClear || palm_face - o.h < kClear || tip < kClear || overlap < 0.008 ||
+    const bool marginal = side_clear < kClear || palm_face - o.h < kClear || tip < noise_clearance_m(0.5 * W) || overlap < 0.008 ||
                           c.centre.z() > o.max_grasp_z;
     settle(v, "", false, marginal, mf, mt);
   }
@@ -364,8 +380,9 @@ class Generator {
     const double demand = worst_tug_moment(R, com_world(o, c.yaw), patch, o.mass);
     const double mt = demand > 1e-9 ? cap / demand : 1e9;
     torsion_text(v, cap, demand, mt);
-    const bool marginal = side_clear < kClear || palm_clear < kClear || palm_low < kClear || pad_low < kClear ||
-                          reach < 0.5 * kClear || hi - lo < 0.008 || z > o.max_grasp_z;
+    const bool marginal = side_clear < kClear || palm_clear < kClear ||
+                          palm_low < noise_clearance_m(0.5 * g_.palm_size_m.x()) ||
+                          pad_low < noise_clearance_m(std::hypot(0.5 * pad_width(), reach)) || reach < 0.5 * kClear || hi - lo < 0.008 || z > o.max_grasp_z;
     settle(v, "", false, marginal, mf, mt);
   }
 
@@ -405,7 +422,9 @@ class Generator {
     const double demand = worst_tug_moment(R, com_world(o, c.yaw), V3(0.5, 0, 0.5 * (lo + hi)), o.mass);
     const double mt = demand > 1e-9 ? cap / demand : 1e9;
     torsion_text(v, cap, demand, mt);
-    const bool marginal = side_clear < kClear || palm_clear < kClear || palm_low < kClear || finger_low < kClear ||
+    const bool marginal = side_clear < noise_clearance_m(reach_beyond_centre()) || palm_clear < kClear ||
+                          palm_low < noise_clearance_m(0.5 * g_.palm_size_m.x()) ||
+                          finger_low < noise_clearance_m(std::hypot(0.5 * g_.width_m, reach)) ||
                           reach < 0.5 * half_depth + kClear || hi - lo < 0.008 || z > o.max_grasp_z;
     settle(v, "", false, marginal, mf, mt);
   }
@@ -453,7 +472,7 @@ class Generator {
           << " below the top (finger tilt " << num(tilt, 2) << " rad)";
     if (o.round) v.why << "; point contacts on a round body: no torsional margin from geometry";
     torsion_text(v, cap, demand, mt);
-    const bool marginal = side_clear < kClear || palm_face - o.h < kClear || tip < kClear || overlap < 0.015 ||
+    const bool marginal = side_clear < noise_clearance_m(reach_beyond_centre()) || palm_face - o.h < kClear || tip < noise_clearance_m(r1) || overlap < 0.015 ||
                           o.h - contact_z < 0.015 || c.centre.z() > o.max_grasp_z;
     settle(v, "", false, marginal, mf, mt);
   }
