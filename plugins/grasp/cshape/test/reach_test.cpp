@@ -245,7 +245,7 @@ struct StandingCylinder {
 
 /// Lowest signed distance above `table` of the gripper of grasp `g` at its grasp and pre-grasp
 /// poses, from sampled points (independent of the closed form): C_c's outer circle and tips at
-/// both ends of the finger width, and the palm box's corners.
+/// both ends of the finger width, cut where the real fingers end, and the palm box's corners.
 double sampled_lowest(const graspbench::Grasp& g, const Eigen::Vector4d& table, const Model& model,
                       double pre_m) {
   const CShapeDims& d = model.dims;
@@ -255,6 +255,9 @@ double sampled_lowest(const graspbench::Grasp& g, const Eigen::Vector4d& table, 
       const double a = 2 * M_PI * k / 720.0;
       const double y = d.r2_m * std::cos(a), z = d.r2_m * std::sin(a);
       if (!in_cshape(d.r1_m, d.r2_m, 0.5 * d.width_m, x, 0.999 * y, 0.999 * z)) continue;
+      // The real fingers end finger_tip_m beyond the grasp centre (CShapeDims::finger_tip_m),
+      // before C_c's tips at -sqrt(r2^2 - r1^2): nothing of the gripper is below that.
+      if (d.finger_tip_m > 0.0 && z < -d.finger_tip_m) continue;
       body_G.emplace_back(-x, y, -z);  // G: x_G = -X_c, y_G = Y_c, z_G = -Z_c
     }
   }

@@ -353,7 +353,11 @@ TEST(CShape, HullAndDirectCentresAgreeOnObjects) {
 TEST(CShape, SameSeedGivesTheSameGrasp) {
   std::mt19937_64 noise_rng(11);
   const PointCloud cloud = synthetic::render(synthetic::mug_like(0.55), {}, 0.001, &noise_rng);
-  const GraspResult a = run(cloud, CShapeConfig{}, 42), b = run(cloud, CShapeConfig{}, 42);
+  // Sampling mode (the default) with most of the 303 down-sampled normals drawn: the draw is
+  // exercised, and the noisy mug's few collision-free C-shapes (about 1 in 150) are among them.
+  CShapeConfig sampled;
+  sampled.sample_normals = 256;
+  const GraspResult a = run(cloud, sampled, 42), b = run(cloud, sampled, 42);
   ASSERT_EQ(a.status, Status::ok) << a.message;
   ASSERT_EQ(a.grasps.size(), b.grasps.size());
   for (std::size_t i = 0; i < a.grasps.size(); ++i) {
@@ -362,7 +366,7 @@ TEST(CShape, SameSeedGivesTheSameGrasp) {
     EXPECT_EQ(a.grasps[i].metrics, b.grasps[i].metrics);
   }
   // A reused (warm) workspace gives the same numbers as a fresh one.
-  Model model = make_model();
+  Model model = make_model(sampled);
   Workspace ws;
   const auto gripper = synthetic::test_gripper();
   GraspRequest req;
