@@ -2,7 +2,7 @@
 # hang), broken plugins cannot take the host down, and no run loses or mixes data silently.
 find_package(nlohmann_json 3 REQUIRED)
 graspbench_add_gtest(hardening_test
-  SOURCES test_inputs.cpp test_plugin_probe.cpp test_outputs.cpp test_fuzz_replay.cpp ../framework/test_support.cpp
+  SOURCES test_inputs.cpp test_cloud_io.cpp test_plugin_probe.cpp test_outputs.cpp test_fuzz_replay.cpp ../framework/test_support.cpp
           ../fuzz/fuzz_inputs.cpp
   TIMEOUT 120)
 target_include_directories(hardening_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../framework

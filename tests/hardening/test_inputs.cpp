@@ -91,7 +91,7 @@ TEST(HardenedInputs, HeaderAnnouncingMorePointsThanTheBodyHolds) {
   // A coordinate stored in one byte would be read past its end by the conversion.
   const auto narrow = dir.write("narrow.pcd", "FIELDS x y z\nSIZE 1 1 1\nTYPE U U U\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
                                               "POINTS 2\nDATA binary\n" + std::string(6, '\0'));
-  EXPECT_NE(message_of([&] { read_cloud(narrow); }).find("4-byte float"), std::string::npos);
+  EXPECT_NE(message_of([&] { read_cloud(narrow); }).find("must be one float"), std::string::npos);
 }
 
 /// A closed tetrahedron in one OBJ group `o body` (1 m edges).
