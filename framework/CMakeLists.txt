@@ -1,6 +1,6 @@
 # The host: types, plugin ABI, registry, experiment loading, runner, results, CLI.
 # It names no plugin. Sources are globbed (src/<concern>/*.cpp) so a new file needs no edit here.
-find_package(PCL 1.10 REQUIRED COMPONENTS common io surface)  # surface: Qhull's convex hull
+find_package(Qhull REQUIRED)  # convex hulls (world/hull.cpp); clouds are read and written by framework/src/io
 find_package(assimp REQUIRED)
 find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -16,9 +16,9 @@ target_include_directories(graspbench PUBLIC
 target_link_libraries(graspbench
   PUBLIC Eigen3::Eigen yaml-cpp Boost::filesystem Threads::Threads nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
   PRIVATE PNG::PNG PkgConfig::CAIRO
-  PRIVATE ${PCL_LIBRARIES} assimp::assimp)
+  PRIVATE Qhull::qhull_r assimp::assimp)
 target_include_directories(graspbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_include_directories(graspbench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${NANOFLANN_INCLUDE_DIR})
+target_include_directories(graspbench SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
 target_compile_options(graspbench PRIVATE ${GRASPBENCH_WARNINGS})
 target_compile_definitions(graspbench PRIVATE
   GRASPBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,4 +1,4 @@
-// convex_hull_triangles (Qhull through PCL): known solids in, their faces out.
+// convex_hull_triangles (Qhull): known solids in, their faces out.
 #include <graspbench/mesh.hpp>
 #include <graspbench/rng.hpp>
 

@@ -26,7 +26,7 @@ Mesh load_mesh(const std::filesystem::path& file, double scale_to_m = 1.0);
 /// Edge and extent statistics of a mesh.
 MeshCheck check_mesh(const Mesh& mesh);
 
-/// The 3-D convex hull of `points` by Qhull (through PCL): outward-oriented triangles (indices
+/// The 3-D convex hull of `points` by Qhull (libqhull_r): outward-oriented triangles (indices
 /// into `points`; (b - a) x (c - a) points out). Empty when the points span no volume.
 std::vector<Eigen::Vector3i> convex_hull_triangles(const std::vector<Eigen::Vector3d>& points);
 

@@ -1,39 +1,72 @@
 // The one 3-D convex hull of graspbench (resting poses of objects, the generator's convex pieces).
 #include <graspbench/mesh.hpp>
 
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-#include <pcl/surface/convex_hull.h>
+extern "C" {
+#include <libqhull_r/qhull_ra.h>
+}
+
+#include <cstdio>
+#include <memory>
 
 namespace graspbench {
 
-// Qhull (through PCL's ConvexHull) rather than a hand-written hull: robust on the coplanar and
-// near-degenerate point sets meshes are full of.
+namespace {
+/// Qhull's reentrant state, freed however the hull ends.
+struct QhullRun {
+  qhT qh{};
+  std::FILE* errors = nullptr;
+  QhullRun() {
+    errors = std::fopen("/dev/null", "w");  // degenerate inputs are an empty result, not console noise
+    qh_zero(&qh, errors ? errors : stderr);
+  }
+  ~QhullRun() {
+    qh_freeqhull(&qh, !qh_ALL);
+    int curlong = 0, totlong = 0;
+    qh_memfreeshort(&qh, &curlong, &totlong);
+    if (errors) std::fclose(errors);
+  }
+  QhullRun(const QhullRun&) = delete;
+  QhullRun& operator=(const QhullRun&) = delete;
+};
+}  // namespace
+
+// Qhull rather than a hand-written hull: robust on the coplanar and near-degenerate point sets
+// meshes are full of. Called directly (libqhull_r), not through PCL's ConvexHull, whose library
+// would load VTK into every graspbench process. "Qt": triangulated output.
 std::vector<Eigen::Vector3i> convex_hull_triangles(const std::vector<Eigen::Vector3d>& points) {
   if (points.size() < 4) return {};
-  auto cloud = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  for (const auto& p : points) cloud->push_back(pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())));
-  pcl::ConvexHull<pcl::PointXYZ> qhull;
-  qhull.setInputCloud(cloud);
-  qhull.setDimension(3);
-  pcl::PointCloud<pcl::PointXYZ> hull_points;
-  std::vector<pcl::Vertices> facets;  // triangles (Qhull's Qt), indices into hull_points
-  qhull.reconstruct(hull_points, facets);
-  pcl::PointIndices to_input;  // hull_points[i] is points[to_input.indices[i]]
-  qhull.getHullPointIndices(to_input);
-  if (facets.empty() || to_input.indices.size() != hull_points.size()) return {};
-  Eigen::Vector3d inside = Eigen::Vector3d::Zero();
-  for (int i : to_input.indices) inside += points[std::size_t(i)];
-  inside /= double(to_input.indices.size());
-  std::vector<Eigen::Vector3i> out;
-  for (const auto& f : facets) {
-    if (f.vertices.size() != 3) continue;
-    Eigen::Vector3i t(to_input.indices[f.vertices[0]], to_input.indices[f.vertices[1]], to_input.indices[f.vertices[2]]);
-    const Eigen::Vector3d &a = points[std::size_t(t[0])], &b = points[std::size_t(t[1])], &c = points[std::size_t(t[2])];
-    if ((b - a).cross(c - a).dot(a - inside) < 0) std::swap(t[1], t[2]);  // Qhull does not orient them
-    out.push_back(t);
+  std::vector<coordT> coords;
+  coords.reserve(points.size() * 3);
+  for (const auto& p : points) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
+  QhullRun run;
+  qhT* qh = &run.qh;
+  char command[] = "qhull Qt";
+  if (qh_new_qhull(qh, 3, static_cast<int>(points.size()), coords.data(), False, command, nullptr,
+                   run.errors ? run.errors : stderr) != 0) {
+    return {};
   }
-  return out;
+  std::vector<Eigen::Vector3i> facets;
+  Eigen::Vector3d inside = Eigen::Vector3d::Zero();
+  int hull_vertices = 0;
+  vertexT* vertex = nullptr;
+  vertexT** vertexp = nullptr;
+  FORALLvertices {
+    inside += points[std::size_t(qh_pointid(qh, vertex->point))];
+    ++hull_vertices;
+  }
+  if (hull_vertices == 0) return {};
+  inside /= double(hull_vertices);
+  facetT* facet = nullptr;
+  FORALLfacets {
+    if (qh_setsize(qh, facet->vertices) != 3) continue;
+    Eigen::Vector3i t;
+    int k = 0;
+    FOREACHvertex_(facet->vertices) t[k++] = qh_pointid(qh, vertex->point);
+    const Eigen::Vector3d &a = points[std::size_t(t[0])], &b = points[std::size_t(t[1])], &c = points[std::size_t(t[2])];
+    if ((b - a).cross(c - a).dot(a - inside) < 0) std::swap(t[1], t[2]);  // Qhull's vertex order is not an orientation
+    facets.push_back(t);
+  }
+  return facets;
 }
 
 }  // namespace graspbench
