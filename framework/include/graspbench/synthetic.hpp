@@ -63,4 +63,38 @@ std::string parallel_grasp_fault(const Grasp& grasp, const ObjectFrame& frame,
 /// frame and intrinsics, T_world_camera); `frame` and `gripper` must outlive it.
 GraspRequest make_grasp_request(const ObjectFrame& frame, const GripperModel* gripper);
 
+/// A box spec: full edges `size_m` along the object's x, y, z, yawed, seen from `azimuth_rad`.
+inline ObjectFrameSpec box_spec(const Eigen::Vector3d& size_m, double yaw_rad, double azimuth_rad = 0.0) {
+  ObjectFrameSpec s;
+  s.shape = ObjectFrameSpec::Shape::box;
+  s.size_m = size_m;
+  s.yaw_rad = yaw_rad;
+  s.azimuth_rad = azimuth_rad;
+  return s;
+}
+/// A cylinder spec of `diameter_m` and `length_m`, upright or lying (axis along the object's x).
+inline ObjectFrameSpec cylinder_spec(double diameter_m, double length_m, bool lying, double yaw_rad = 0.0) {
+  ObjectFrameSpec s;
+  s.shape = ObjectFrameSpec::Shape::cylinder;
+  s.size_m = {diameter_m, 0.0, length_m};
+  s.lying = lying;
+  s.yaw_rad = yaw_rad;
+  return s;
+}
+
+/// Runs a synthesiser function on `frame` as the runner would call it (make_grasp_request), its
+/// Rng seeded with `seed`: what the plugins' known-geometry and property tests share.
+template <class Config>
+GraspResult synthesize_on(GraspResult (*synthesize)(const Config&, const GraspRequest&, Rng&), const Config& config,
+                          const ObjectFrame& frame, const GripperModel& gripper, std::uint64_t seed = 1) {
+  const GraspRequest request = make_grasp_request(frame, &gripper);
+  Rng rng(seed);
+  return synthesize(config, request, rng);
+}
+
+/// parallel_grasp_fault of every grasp of `result` on the true primitive of `spec` (surface
+/// sampled every 3 mm): "" when none has a fault, else "grasp i: fault" of the first.
+std::string first_grasp_fault(const GraspResult& result, const ObjectFrameSpec& spec, const ObjectFrame& frame,
+                              const GripperModel& gripper);
+
 }  // namespace graspbench

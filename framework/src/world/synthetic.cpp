@@ -268,4 +268,14 @@ std::string parallel_grasp_fault(const Grasp& grasp, const ObjectFrame& frame,
   return "nothing of the object between the pads";
 }
 
+std::string first_grasp_fault(const GraspResult& result, const ObjectFrameSpec& spec, const ObjectFrame& frame,
+                              const GripperModel& gripper) {
+  if (result.grasps.empty()) return "";
+  const std::vector<Eigen::Vector3d> surface = sample_surface_camera(spec, frame, 0.003);
+  for (std::size_t i = 0; i < result.grasps.size(); ++i)
+    if (std::string fault = parallel_grasp_fault(result.grasps[i], frame, surface, gripper); !fault.empty())
+      return "grasp " + std::to_string(i) + ": " + fault;
+  return "";
+}
+
 }  // namespace graspbench

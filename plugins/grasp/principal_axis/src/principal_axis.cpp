@@ -10,31 +10,16 @@ namespace principal_axis {
 
 using namespace graspbench;
 
-std::vector<ParamSpec> param_specs() {
-  const Config d;
-  return {
-      real_param("cell_m", d.cell_m, "m", 0.0005, 0.02,
-                 "Table-plane grid cell: the region's pixels count once per cell, as in a top view (3 mm)."),
-      real_param("clearance_m", d.clearance_m, "m", 0.0, 0.05, "Opening beyond the object's width on each side."),
-      real_param("table_clearance_m", d.table_clearance_m, "m", 0.0, 0.05, "Finger tips stop this far above the support."),
-      real_param("bite_m", d.bite_m, "m", 0.0, 0.2, "Finger tips go this far below the object's top (at most the pad length)."),
-      real_param("slide_step_m", d.slide_step_m, "m", 0.001, 0.1, "Spacing of the alternative grasps along the principal axis."),
-      real_param("min_height_m", d.min_height_m, "m", 0.0, 0.05,
-                 "Region pixels lower than this above the support are the table's fringe, not the object."),
-      int_param("max_grasps", d.max_grasps, 1, 100, "Grasps returned at most: the centroid's, then alternatives along the axis."),
-  };
-}
-
-Config config_from(const ParamSet& p) {
-  Config c;
-  c.cell_m = p.get_real("cell_m");
-  c.clearance_m = p.get_real("clearance_m");
-  c.table_clearance_m = p.get_real("table_clearance_m");
-  c.bite_m = p.get_real("bite_m");
-  c.slide_step_m = p.get_real("slide_step_m");
-  c.min_height_m = p.get_real("min_height_m");
-  c.max_grasps = int(p.get_int("max_grasps"));
-  return c;
+void describe(ParamVisitor& v, Config& c) {
+  v.real("cell_m", c.cell_m, "m", 0.0005, 0.02,
+         "Table-plane grid cell: the region's pixels count once per cell, as in a top view (3 mm).");
+  v.real("clearance_m", c.clearance_m, "m", 0.0, 0.05, "Opening beyond the object's width on each side.");
+  v.real("table_clearance_m", c.table_clearance_m, "m", 0.0, 0.05, "Finger tips stop this far above the support.");
+  v.real("bite_m", c.bite_m, "m", 0.0, 0.2, "Finger tips go this far below the object's top (at most the pad length).");
+  v.real("slide_step_m", c.slide_step_m, "m", 0.001, 0.1, "Spacing of the alternative grasps along the principal axis.");
+  v.real("min_height_m", c.min_height_m, "m", 0.0, 0.05,
+         "Region pixels lower than this above the support are the table's fringe, not the object.");
+  v.integer("max_grasps", c.max_grasps, 1, 100, "Grasps returned at most: the centroid's, then alternatives along the axis.");
 }
 
 namespace {

@@ -9,30 +9,16 @@ namespace top_down {
 
 using namespace graspbench;
 
-std::vector<ParamSpec> param_specs() {
-  const Config d;
-  return {
-      real_param("angle_step_rad", d.angle_step_rad, "rad", 0.005, 0.5,
-                 "Step between the horizontal closing directions tried over [0, pi) (5 deg)."),
-      real_param("clearance_m", d.clearance_m, "m", 0.0, 0.05,
-                 "Opening beyond the object's extent on each side; the object must fit max_opening - 2 clearance."),
-      real_param("table_clearance_m", d.table_clearance_m, "m", 0.0, 0.05, "Finger tips stop this far above the support."),
-      real_param("bite_m", d.bite_m, "m", 0.0, 0.2, "Finger tips go this far below the object's top (at most the pad length)."),
-      real_param("min_separation_rad", d.min_separation_rad, "rad", 0.0, 1.6,
-                 "Smallest angle between the closing axes of two returned grasps."),
-      int_param("max_grasps", d.max_grasps, 1, 100, "Grasps returned at most, narrowest first."),
-  };
-}
-
-Config config_from(const ParamSet& p) {
-  Config c;
-  c.angle_step_rad = p.get_real("angle_step_rad");
-  c.clearance_m = p.get_real("clearance_m");
-  c.table_clearance_m = p.get_real("table_clearance_m");
-  c.bite_m = p.get_real("bite_m");
-  c.min_separation_rad = p.get_real("min_separation_rad");
-  c.max_grasps = int(p.get_int("max_grasps"));
-  return c;
+void describe(ParamVisitor& v, Config& c) {
+  v.real("angle_step_rad", c.angle_step_rad, "rad", 0.005, 0.5,
+         "Step between the horizontal closing directions tried over [0, pi) (5 deg).");
+  v.real("clearance_m", c.clearance_m, "m", 0.0, 0.05,
+         "Opening beyond the object's extent on each side; the object must fit max_opening - 2 clearance.");
+  v.real("table_clearance_m", c.table_clearance_m, "m", 0.0, 0.05, "Finger tips stop this far above the support.");
+  v.real("bite_m", c.bite_m, "m", 0.0, 0.2, "Finger tips go this far below the object's top (at most the pad length).");
+  v.real("min_separation_rad", c.min_separation_rad, "rad", 0.0, 1.6,
+         "Smallest angle between the closing axes of two returned grasps.");
+  v.integer("max_grasps", c.max_grasps, 1, 100, "Grasps returned at most, narrowest first.");
 }
 
 namespace {

@@ -16,18 +16,11 @@ using Shape = ObjectFrameSpec::Shape;
 GripperModel franka() { return load_gripper(std::string(GRASPBENCH_SOURCE_DIR) + "/configs/grippers/franka_hand_like.yaml"); }
 
 GraspResult run(const ObjectFrame& f, const GripperModel& g, std::uint64_t seed = 1) {
-  const GraspRequest req = make_grasp_request(f, &g);
-  Rng rng(seed);
-  return top_down::synthesize(top_down::Config{}, req, rng);
+  return synthesize_on(&top_down::synthesize, top_down::Config{}, f, g, seed);
 }
 
 ObjectFrame box_frame(const Eigen::Vector3d& size_m, double yaw_rad, double azimuth_rad = 0.3) {
-  ObjectFrameSpec s;
-  s.shape = Shape::box;
-  s.size_m = size_m;
-  s.yaw_rad = yaw_rad;
-  s.azimuth_rad = azimuth_rad;
-  return make_object_frame(s);
+  return make_object_frame(box_spec(size_m, yaw_rad, azimuth_rad));
 }
 
 // A 5 x 12 x 10 cm box: the only horizontal direction a 8 cm jaw can close along is across the 5 cm side.
@@ -88,7 +81,7 @@ TEST(TopDown, PropertyHandClearsTheBoxAndHoldsItOverSeeds) {
   const GripperModel g = franka();
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     Rng rng(seed);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
+    auto u = [](Rng& r) { return uniform01(r); };
     const Eigen::Vector3d size(0.02 + 0.05 * u(rng), 0.03 + 0.12 * u(rng), 0.03 + 0.15 * u(rng));
     ObjectFrameSpec spec;
     spec.size_m = size;
@@ -100,11 +93,8 @@ TEST(TopDown, PropertyHandClearsTheBoxAndHoldsItOverSeeds) {
     if (std::abs(need_m - g.max_opening_m) < 0.004) continue;  // too close to call at a 5 deg step
     const bool fits = need_m <= g.max_opening_m;
     ASSERT_EQ(r.status, fits ? Status::ok : Status::no_result) << "seed " << seed << " " << r.message;
-    const auto surface = sample_surface_camera(spec, f, 0.003);
-    for (const Grasp& grasp : r.grasps) {
-      EXPECT_LT(grasp.approach_axis_world().z(), -0.999);
-      EXPECT_EQ(parallel_grasp_fault(grasp, f, surface, g), "") << "seed " << seed;
-    }
+    EXPECT_EQ(first_grasp_fault(r, spec, f, g), "") << "seed " << seed;
+    for (const Grasp& grasp : r.grasps) EXPECT_LT(grasp.approach_axis_world().z(), -0.999) << "seed " << seed;
   }
 }
 

@@ -16,8 +16,8 @@ struct Config {
   int max_grasps = 5;
 };
 
-std::vector<graspbench::ParamSpec> param_specs();
-Config config_from(const graspbench::ParamSet& params);
+/// The parameter bindings (params.hpp): name, unit, range and doc of every Config field.
+void describe(graspbench::ParamVisitor& v, Config& c);
 graspbench::GraspResult synthesize(const Config& config, const graspbench::GraspRequest& request, graspbench::Rng& rng);
 
 }  // namespace top_down
