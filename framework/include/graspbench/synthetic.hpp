@@ -97,4 +97,17 @@ GraspResult synthesize_on(GraspResult (*synthesize)(const Config&, const GraspRe
 std::string first_grasp_fault(const GraspResult& result, const ObjectFrameSpec& spec, const ObjectFrame& frame,
                               const GripperModel& gripper);
 
+/// The property tests' random box: edges x in [2, 7] cm, y in [3, 15] cm, z in [3, 18] cm, yaw
+/// and view azimuth uniform in [0, 2 pi), drawn in that order with uniform01.
+ObjectFrameSpec random_box_spec(Rng& rng);
+
+/// How the best grasp's closing axis must lie relative to an axis of the object.
+enum class Closing { along, across };
+/// "" when `result` is ok and its best grasp closes `closing` the object-frame axis `axis_object`
+/// (a box's narrow edge, a cylinder's axis) within `tol_rad` and has no parallel_grasp_fault on
+/// the true primitive of `spec`; else what is wrong.
+std::string best_closing_fault(const GraspResult& result, const ObjectFrameSpec& spec, const ObjectFrame& frame,
+                               const GripperModel& gripper, const Eigen::Vector3d& axis_object, Closing closing,
+                               double tol_rad);
+
 }  // namespace graspbench

@@ -278,4 +278,29 @@ std::string first_grasp_fault(const GraspResult& result, const ObjectFrameSpec& 
   return "";
 }
 
+ObjectFrameSpec random_box_spec(Rng& rng) {
+  ObjectFrameSpec spec;
+  const double x = 0.02 + 0.05 * uniform01(rng), y = 0.03 + 0.12 * uniform01(rng), z = 0.03 + 0.15 * uniform01(rng);
+  spec.size_m = {x, y, z};
+  spec.yaw_rad = 2 * M_PI * uniform01(rng);
+  spec.azimuth_rad = 2 * M_PI * uniform01(rng);
+  return spec;
+}
+
+std::string best_closing_fault(const GraspResult& result, const ObjectFrameSpec& spec, const ObjectFrame& frame,
+                               const GripperModel& gripper, const Eigen::Vector3d& axis_object, Closing closing,
+                               double tol_rad) {
+  if (result.status != Status::ok || result.grasps.empty())
+    return std::string("status ") + to_string(result.status) + ": " + result.message;
+  const Grasp& best = result.grasps.front();
+  const Eigen::Vector3d axis_world = (frame.T_world_object.linear() * axis_object).normalized();
+  const double c = std::abs(best.closing_axis_world().dot(axis_world));
+  const double angle_rad = closing == Closing::along ? std::acos(std::min(1.0, c)) : std::asin(std::min(1.0, c));
+  if (angle_rad > tol_rad)
+    return "the best grasp closes " + std::to_string(angle_rad * 180 / M_PI) + " deg off " +
+           (closing == Closing::along ? "the axis" : "across the axis") + " (tolerance " +
+           std::to_string(tol_rad * 180 / M_PI) + " deg)";
+  return parallel_grasp_fault(best, frame, sample_surface_camera(spec, frame, 0.003), gripper);
+}
+
 }  // namespace graspbench

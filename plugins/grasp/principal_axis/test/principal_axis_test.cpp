@@ -11,9 +11,11 @@
 namespace {
 
 using namespace graspbench;
-using Shape = ObjectFrameSpec::Shape;
 
-GripperModel franka() { return load_gripper(std::string(GRASPBENCH_SOURCE_DIR) + "/configs/grippers/franka_hand_like.yaml"); }
+GripperModel gripper(const std::string& name) {
+  return load_gripper(std::string(GRASPBENCH_SOURCE_DIR) + "/configs/grippers/" + name + ".yaml");
+}
+GripperModel franka() { return gripper("franka_hand_like"); }
 
 GraspResult run(const ObjectFrame& f, const GripperModel& g, std::uint64_t seed = 1) {
   return synthesize_on(&principal_axis::synthesize, principal_axis::Config{}, f, g, seed);
@@ -26,21 +28,14 @@ ObjectFrame box_frame(const Eigen::Vector3d& size_m, double yaw_rad, double azim
 // A 5 x 12 x 10 cm box: its top-view principal axis is the 12 cm side, so the jaw closes across the 5 cm one.
 TEST(PrincipalAxis, ClosesABoxAcrossItsNarrowSide) {
   const GripperModel g = franka();
-  const double yaw = 0.4;
-  const ObjectFrame f = box_frame({0.05, 0.12, 0.10}, yaw);
+  const ObjectFrameSpec s = box_spec({0.05, 0.12, 0.10}, 0.4, 0.3);
+  const ObjectFrame f = make_object_frame(s);
   const GraspResult r = run(f, g);
-  ASSERT_EQ(r.status, Status::ok) << r.message;
+  ASSERT_EQ(best_closing_fault(r, s, f, g, Eigen::Vector3d::UnitX(), Closing::along, 3.0 * M_PI / 180.0), "");
   const Grasp& best = r.grasps.front();
-  const Eigen::Vector3d narrow_world = f.T_world_object.linear() * Eigen::Vector3d::UnitX();
-  EXPECT_GT(std::abs(best.closing_axis_world().dot(narrow_world)), std::cos(3.0 * M_PI / 180.0));
-  EXPECT_LT(best.approach_axis_world().dot(Eigen::Vector3d::UnitZ()), -0.999);  // straight down
+  EXPECT_LT(best.approach_axis_world().z(), -0.999);  // straight down
   EXPECT_NEAR(best.metrics.at("object_width_m"), 0.05, 0.005);
   EXPECT_NEAR(best.metrics.at("axis_offset_m"), 0.0, 1e-12);  // the paper's grasp: at the centroid
-  EXPECT_GE(best.opening_width_m, 0.05);
-  EXPECT_LE(best.opening_width_m, g.max_opening_m);
-  // Centred across the narrow side: the fingers at +-opening/2 both clear the box faces at +-2.5 cm.
-  const Eigen::Vector3d c = best.centre_world() - f.T_world_object.translation();
-  EXPECT_LT(std::abs(c.dot(narrow_world)), best.opening_width_m / 2 - 0.025);
   // Pads reach below the top (10 cm) and stop above the table.
   const double tip_z = best.centre_world().z() - (g.finger_depth_m - g.palm_offset_m);
   EXPECT_LT(tip_z, 0.10 - 0.01);
@@ -49,16 +44,10 @@ TEST(PrincipalAxis, ClosesABoxAcrossItsNarrowSide) {
 
 TEST(PrincipalAxis, ClosesALyingCylinderAcrossItsAxis) {
   const GripperModel g = franka();
-  ObjectFrameSpec s;
-  s.shape = Shape::cylinder;
-  s.size_m = {0.05, 0.0, 0.20};
-  s.lying = true;
-  s.yaw_rad = -0.7;
+  const ObjectFrameSpec s = cylinder_spec(0.05, 0.20, true, -0.7);
   const ObjectFrame f = make_object_frame(s);
   const GraspResult r = run(f, g);
-  ASSERT_EQ(r.status, Status::ok) << r.message;
-  const Eigen::Vector3d axis_world = f.T_world_object.linear() * Eigen::Vector3d::UnitX();
-  EXPECT_LT(std::abs(r.grasps.front().closing_axis_world().dot(axis_world)), std::sin(5.0 * M_PI / 180.0));
+  EXPECT_EQ(best_closing_fault(r, s, f, g, Eigen::Vector3d::UnitX(), Closing::across, 5.0 * M_PI / 180.0), "");
 }
 
 TEST(PrincipalAxis, ReturnsNothingForAnObjectWiderThanTheOpening) {
@@ -70,7 +59,7 @@ TEST(PrincipalAxis, ReturnsNothingForAnObjectWiderThanTheOpening) {
 }
 
 TEST(PrincipalAxis, RefusesAnUnderActuatedGripper) {
-  const GripperModel g = load_gripper(std::string(GRASPBENCH_SOURCE_DIR) + "/configs/grippers/lacquey_fetch.yaml");
+  const GripperModel g = gripper("lacquey_fetch");
   const GraspResult r = run(box_frame({0.05, 0.12, 0.10}, 0.0), g);
   EXPECT_EQ(r.status, Status::invalid_input);
   EXPECT_NE(r.message.find("parallel_jaw"), std::string::npos) << r.message;
@@ -82,12 +71,8 @@ TEST(PrincipalAxis, PropertyHandClearsTheBoxAndHoldsItOverSeeds) {
   const GripperModel g = franka();
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     Rng rng(seed);
-    auto u = [](Rng& r) { return uniform01(r); };
-    const Eigen::Vector3d size(0.02 + 0.05 * u(rng), 0.03 + 0.12 * u(rng), 0.03 + 0.15 * u(rng));
-    ObjectFrameSpec spec;
-    spec.size_m = size;
-    spec.yaw_rad = 2 * M_PI * u(rng);
-    spec.azimuth_rad = 2 * M_PI * u(rng);
+    const ObjectFrameSpec spec = random_box_spec(rng);
+    const Eigen::Vector3d size = spec.size_m;
     const ObjectFrame f = make_object_frame(spec);
     const GraspResult r = run(f, g, seed);
     // Across the minor axis: certain when even the long side fits, impossible when the short one does not.
