@@ -29,148 +29,103 @@ namespace graspbench::bullet_check {
 // Parameters
 // ---------------------------------------------------------------------------------------------
 
-std::vector<ParamSpec> param_specs() {
-  const CheckConfig d;
-  return {
-      real_param("time_step_s", d.time_step_s, "s", 1e-4, 0.02,
-                 "Fixed physics step; 240 Hz holds grasps at 17-50 ms a check (shared/notes/bullet.md)."),
-      int_param("solver_iterations", d.solver_iterations, 1, 1000,
-                "Sequential-impulse iterations per step; more converge finger forces better, cost linearly."),
-      real_param("collision_margin_m", d.collision_margin_m, "m", 0.0, 0.01,
-                 "Margin of every convex shape; Bullet's 0.04 m hull default would float objects."),
-      real_param("finger_friction", d.finger_friction, "", 0.0, 5.0,
-                 "Finger and palm friction; Bullet multiplies it with the object's, so 1 gives the object's."),
-      real_param("finger_patch_radius_m", d.finger_patch_radius_m, "m", 0.0, 0.05,
-                 "Soft-finger contact patch radius: torsional friction (2/3) mu r per unit normal force "
-                 "at every finger contact point (0: none)."),
-      real_param("finger_link_mass_kg", d.finger_link_mass_kg, "kg", 0.001, 10.0,
-                 "Mass of each finger link or phalanx; light links make the solver under-deliver force."),
-      real_param("finger_armature_kgm2", d.finger_armature_kgm2, "kg m^2", 0.0, 1.0,
-                 "Reflected actuator inertia added about each finger hinge; keeps joint stops converged."),
-      real_param("gantry_link_mass_kg", d.gantry_link_mass_kg, "kg", 0.01, 100.0,
-                 "Mass of each prismatic gantry link carrying the palm."),
-      real_param("gantry_max_force_n", d.gantry_max_force_n, "N", 1.0, 1e6,
-                 "Force limit of the gantry motors (the arm's stiffness stand-in)."),
-      real_param("gantry_gain", d.gantry_gain, "", 0.0, 1.0,
-                 "Fraction of the palm's position error the gantry corrects per step."),
-      real_param("parallel_close_speed_mps", d.parallel_close_speed_mps, "m/s", 1e-3, 2.0,
-                 "Closing speed of each parallel-jaw finger."),
-      real_param("underactuated_close_speed_radps", d.underactuated_close_speed_radps, "rad/s", 1e-2, 20.0,
-                 "Closing speed of each proximal joint of an under-actuated finger."),
-      bool_param("couple_fingers", d.couple_fingers,
-                 "Link the two fingers' actuated joints symmetrically (one actuator for both), as in "
-                 "single-motor grippers; off: each finger force-limited on its own."),
-      real_param("distal_speed_ratio", d.distal_speed_ratio, "", 0.0, 10.0,
-                 "Under-actuated coupling in free space: distal joint speed over proximal joint speed."),
-      real_param("distal_torque_ratio", d.distal_torque_ratio, "", 0.0, 10.0,
-                 "Distal torque limit over (tip force limit x distal length)."),
-      real_param("proximal_max_angle_rad", d.proximal_max_angle_rad, "rad", 0.1, 3.0,
-                 "Travel of the proximal joint from open."),
-      real_param("distal_max_angle_rad", d.distal_max_angle_rad, "rad", 0.0, 3.0,
-                 "Travel of the distal joint relative to the proximal phalanx."),
-      real_param("settle_duration_s", d.settle_duration_s, "s", 0.0, 5.0,
-                 "Object settles on the table, gripper at the pre-grasp pose, before the approach."),
-      real_param("pregrasp_offset_m", d.pregrasp_offset_m, "m", 0.0, 1.0,
-                 "Approach start, back from the grasp along -z_G."),
-      real_param("approach_speed_mps", d.approach_speed_mps, "m/s", 1e-3, 5.0, "Approach speed along z_G."),
-      real_param("approach_contact_tolerance_m", d.approach_contact_tolerance_m, "m", -0.01, 0.01,
-                 "A gripper contact closer than this before closing is approach_collision (0: touching)."),
-      real_param("max_close_duration_s", d.max_close_duration_s, "s", 0.01, 10.0,
-                 "Closing ends (and is evaluated) after this even without a stall."),
-      real_param("stall_speed_fraction", d.stall_speed_fraction, "", 0.0, 1.0,
-                 "A finger joint is stalled below this fraction of its commanded speed."),
-      real_param("stall_duration_s", d.stall_duration_s, "s", 0.0, 1.0,
-                 "All finger joints stalled this long ends the closing."),
-      real_param("lift_height_m", d.lift_height_m, "m", 0.0, 2.0, "Lift along world +z (issue 5: 0.15 m)."),
-      real_param("lift_duration_s", d.lift_duration_s, "s", 0.01, 10.0, "Duration of the smooth (cubic) lift."),
-      list_param("shake_directions_grasp", d.shake_directions_grasp, "",
-                 "Tug directions in the grasp frame as x,y,z triplets (normalised); ACRONYM's five by default."),
-      real_param("shake_tug_duration_s", d.shake_tug_duration_s, "s", 0.0, 10.0, "Duration of each tug."),
-      real_param("shake_force_scale", d.shake_force_scale, "", 0.0, 100.0,
-                 "Tug force as a multiple of the object's weight (ACRONYM: 1)."),
-      real_param("hold_duration_s", d.hold_duration_s, "s", 0.0, 10.0, "Hold after the shake."),
-      real_param("contact_distance_m", d.contact_distance_m, "m", 0.0, 0.02,
-                 "Finger-object points closer than this count as contacts."),
-      real_param("slip_threshold_m", d.slip_threshold_m, "m", 0.0, 1.0,
-                 "Held with a larger object displacement in the palm frame is `slipped`."),
-      real_param("drop_distance_m", d.drop_distance_m, "m", 0.0, 2.0,
-                 "Object displaced this far in the palm frame is `dropped`."),
-      real_param("drop_timeout_s", d.drop_timeout_s, "s", 0.0, 5.0,
-                 "No finger-object contact this long after closing is `dropped`."),
-      real_param("push_distance_m", d.push_distance_m, "m", 0.0, 1.0,
-                 "Object moved this far while closing before any finger stalled, and not held at the end: pushed."),
-      real_param("settled_motion_m", d.settled_motion_m, "m", 0.0, 0.01,
-                 "A tug or the hold ends early once the object moved less than this over settled_window_s (0: never)."),
-      real_param("settled_window_s", d.settled_window_s, "s", 0.0, 1.0, "Window of the settled test."),
-      real_param("min_tug_duration_s", d.min_tug_duration_s, "s", 0.0, 10.0,
-                 "A tug or the hold lasts at least this before it may end early."),
-      real_param("position_noise_m", d.position_noise_m, "m", 0.0, 0.1,
-                 "Std-dev of a seeded perturbation of the grasp position per axis (0: none)."),
-      real_param("angle_noise_rad", d.angle_noise_rad, "rad", 0.0, 1.0,
-                 "Std-dev of a seeded rotation of the grasp about each grasp axis (0: none)."),
-      int_param("polyhedral_contact_max_vertices", d.polyhedral_contact_max_vertices, 0, 100000,
-                "Object pieces with at most this many hull vertices (and all boxes, when > 0) use "
-                "face-clipping contacts instead of one GJK point a step."),
-      int_param("decomposition_cells", d.decomposition.cells_per_longest_axis, 1, 16,
-                "Grid cells along the longest axis when a concave mesh is split into convex pieces."),
-      int_param("max_hull_vertices", d.decomposition.max_hull_vertices, 0, 100000,
-                "Hull vertices kept per convex piece (farthest-point subset, 0: all); cost grows with it."),
-      real_param("merge_tolerance", d.decomposition.merge_tolerance, "", 0.0, 1.0,
-                 "Touching cell pieces merge while their joint hull adds at most this volume fraction."),
-      real_param("convex_volume_ratio", d.decomposition.convex_volume_ratio, "", 0.0, 1.0,
-                 "Mesh volume / hull volume at or above which the object is one convex hull."),
-      int_param("trace_stride", d.trace_stride, 1, 1000, "Write every n-th physics step to the trace file."),
-  };
+// Every parameter once (params.hpp): name, unit, range and doc here; the default is
+// CheckConfig's in-class initialiser.
+void describe(ParamVisitor& v, CheckConfig& c) {
+  v.real("time_step_s", c.time_step_s, "s", 1e-4, 0.02,
+         "Fixed physics step; 240 Hz holds grasps at 17-50 ms a check (shared/notes/bullet.md).");
+  v.integer("solver_iterations", c.solver_iterations, 1, 1000,
+            "Sequential-impulse iterations per step; more converge finger forces better, cost linearly.");
+  v.real("collision_margin_m", c.collision_margin_m, "m", 0.0, 0.01,
+         "Margin of every convex shape; Bullet's 0.04 m hull default would float objects.");
+  v.real("finger_friction", c.finger_friction, "", 0.0, 5.0,
+         "Finger and palm friction; Bullet multiplies it with the object's, so 1 gives the object's.");
+  v.real("finger_patch_radius_m", c.finger_patch_radius_m, "m", 0.0, 0.05,
+         "Soft-finger contact patch radius: torsional friction (2/3) mu r per unit normal force "
+         "at every finger contact point (0: none).");
+  v.real("finger_link_mass_kg", c.finger_link_mass_kg, "kg", 0.001, 10.0,
+         "Mass of each finger link or phalanx; light links make the solver under-deliver force.");
+  v.real("finger_armature_kgm2", c.finger_armature_kgm2, "kg m^2", 0.0, 1.0,
+         "Reflected actuator inertia added about each finger hinge; keeps joint stops converged.");
+  v.real("gantry_link_mass_kg", c.gantry_link_mass_kg, "kg", 0.01, 100.0,
+         "Mass of each prismatic gantry link carrying the palm.");
+  v.real("gantry_max_force_n", c.gantry_max_force_n, "N", 1.0, 1e6,
+         "Force limit of the gantry motors (the arm's stiffness stand-in).");
+  v.real("gantry_gain", c.gantry_gain, "", 0.0, 1.0,
+         "Fraction of the palm's position error the gantry corrects per step.");
+  v.real("parallel_close_speed_mps", c.parallel_close_speed_mps, "m/s", 1e-3, 2.0,
+         "Closing speed of each parallel-jaw finger.");
+  v.real("underactuated_close_speed_radps", c.underactuated_close_speed_radps, "rad/s", 1e-2, 20.0,
+         "Closing speed of each proximal joint of an under-actuated finger.");
+  v.boolean("couple_fingers", c.couple_fingers,
+            "Link the two fingers' actuated joints symmetrically (one actuator for both), as in "
+            "single-motor grippers; off: each finger force-limited on its own.");
+  v.real("distal_speed_ratio", c.distal_speed_ratio, "", 0.0, 10.0,
+         "Under-actuated coupling in free space: distal joint speed over proximal joint speed.");
+  v.real("distal_torque_ratio", c.distal_torque_ratio, "", 0.0, 10.0,
+         "Distal torque limit over (tip force limit x distal length).");
+  v.real("proximal_max_angle_rad", c.proximal_max_angle_rad, "rad", 0.1, 3.0,
+         "Travel of the proximal joint from open.");
+  v.real("distal_max_angle_rad", c.distal_max_angle_rad, "rad", 0.0, 3.0,
+         "Travel of the distal joint relative to the proximal phalanx.");
+  v.real("settle_duration_s", c.settle_duration_s, "s", 0.0, 5.0,
+         "Object settles on the table, gripper at the pre-grasp pose, before the approach.");
+  v.real("pregrasp_offset_m", c.pregrasp_offset_m, "m", 0.0, 1.0,
+         "Approach start, back from the grasp along -z_G.");
+  v.real("approach_speed_mps", c.approach_speed_mps, "m/s", 1e-3, 5.0, "Approach speed along z_G.");
+  v.real("approach_contact_tolerance_m", c.approach_contact_tolerance_m, "m", -0.01, 0.01,
+         "A gripper contact closer than this before closing is approach_collision (0: touching).");
+  v.real("max_close_duration_s", c.max_close_duration_s, "s", 0.01, 10.0,
+         "Closing ends (and is evaluated) after this even without a stall.");
+  v.real("stall_speed_fraction", c.stall_speed_fraction, "", 0.0, 1.0,
+         "A finger joint is stalled below this fraction of its commanded speed.");
+  v.real("stall_duration_s", c.stall_duration_s, "s", 0.0, 1.0,
+         "All finger joints stalled this long ends the closing.");
+  v.real("lift_height_m", c.lift_height_m, "m", 0.0, 2.0, "Lift along world +z (issue 5: 0.15 m).");
+  v.real("lift_duration_s", c.lift_duration_s, "s", 0.01, 10.0, "Duration of the smooth (cubic) lift.");
+  v.list("shake_directions_grasp", c.shake_directions_grasp, "",
+         "Tug directions in the grasp frame as x,y,z triplets (normalised); ACRONYM's five by default.");
+  v.real("shake_tug_duration_s", c.shake_tug_duration_s, "s", 0.0, 10.0, "Duration of each tug.");
+  v.real("shake_force_scale", c.shake_force_scale, "", 0.0, 100.0,
+         "Tug force as a multiple of the object's weight (ACRONYM: 1).");
+  v.real("hold_duration_s", c.hold_duration_s, "s", 0.0, 10.0, "Hold after the shake.");
+  v.real("contact_distance_m", c.contact_distance_m, "m", 0.0, 0.02,
+         "Finger-object points closer than this count as contacts.");
+  v.real("slip_threshold_m", c.slip_threshold_m, "m", 0.0, 1.0,
+         "Held with a larger object displacement in the palm frame is `slipped`.");
+  v.real("drop_distance_m", c.drop_distance_m, "m", 0.0, 2.0,
+         "Object displaced this far in the palm frame is `dropped`.");
+  v.real("drop_timeout_s", c.drop_timeout_s, "s", 0.0, 5.0,
+         "No finger-object contact this long after closing is `dropped`.");
+  v.real("push_distance_m", c.push_distance_m, "m", 0.0, 1.0,
+         "Object moved this far while closing before any finger stalled, and not held at the end: pushed.");
+  v.real("settled_motion_m", c.settled_motion_m, "m", 0.0, 0.01,
+         "A tug or the hold ends early once the object moved less than this over settled_window_s (0: never).");
+  v.real("settled_window_s", c.settled_window_s, "s", 0.0, 1.0, "Window of the settled test.");
+  v.real("min_tug_duration_s", c.min_tug_duration_s, "s", 0.0, 10.0,
+         "A tug or the hold lasts at least this before it may end early.");
+  v.real("position_noise_m", c.position_noise_m, "m", 0.0, 0.1,
+         "Std-dev of a seeded perturbation of the grasp position per axis (0: none).");
+  v.real("angle_noise_rad", c.angle_noise_rad, "rad", 0.0, 1.0,
+         "Std-dev of a seeded rotation of the grasp about each grasp axis (0: none).");
+  v.integer("polyhedral_contact_max_vertices", c.polyhedral_contact_max_vertices, 0, 100000,
+            "Object pieces with at most this many hull vertices (and all boxes, when > 0) use "
+            "face-clipping contacts instead of one GJK point a step.");
+  v.integer("decomposition_cells", c.decomposition.cells_per_longest_axis, 1, 16,
+            "Grid cells along the longest axis when a concave mesh is split into convex pieces.");
+  v.integer("max_hull_vertices", c.decomposition.max_hull_vertices, 0, 100000,
+            "Hull vertices kept per convex piece (farthest-point subset, 0: all); cost grows with it.");
+  v.real("merge_tolerance", c.decomposition.merge_tolerance, "", 0.0, 1.0,
+         "Touching cell pieces merge while their joint hull adds at most this volume fraction.");
+  v.real("convex_volume_ratio", c.decomposition.convex_volume_ratio, "", 0.0, 1.0,
+         "Mesh volume / hull volume at or above which the object is one convex hull.");
+  v.integer("trace_stride", c.trace_stride, 1, 1000, "Write every n-th physics step to the trace file.");
 }
 
+std::vector<ParamSpec> param_specs() { return graspbench::param_specs(describe); }
+
 CheckConfig config_from_params(const ParamSet& p) {
-  CheckConfig c;
-  c.time_step_s = p.get_real("time_step_s");
-  c.solver_iterations = static_cast<int>(p.get_int("solver_iterations"));
-  c.collision_margin_m = p.get_real("collision_margin_m");
-  c.finger_friction = p.get_real("finger_friction");
-  c.finger_patch_radius_m = p.get_real("finger_patch_radius_m");
-  c.finger_link_mass_kg = p.get_real("finger_link_mass_kg");
-  c.finger_armature_kgm2 = p.get_real("finger_armature_kgm2");
-  c.gantry_link_mass_kg = p.get_real("gantry_link_mass_kg");
-  c.gantry_max_force_n = p.get_real("gantry_max_force_n");
-  c.gantry_gain = p.get_real("gantry_gain");
-  c.parallel_close_speed_mps = p.get_real("parallel_close_speed_mps");
-  c.underactuated_close_speed_radps = p.get_real("underactuated_close_speed_radps");
-  c.couple_fingers = p.get_bool("couple_fingers");
-  c.distal_speed_ratio = p.get_real("distal_speed_ratio");
-  c.distal_torque_ratio = p.get_real("distal_torque_ratio");
-  c.proximal_max_angle_rad = p.get_real("proximal_max_angle_rad");
-  c.distal_max_angle_rad = p.get_real("distal_max_angle_rad");
-  c.settle_duration_s = p.get_real("settle_duration_s");
-  c.pregrasp_offset_m = p.get_real("pregrasp_offset_m");
-  c.approach_speed_mps = p.get_real("approach_speed_mps");
-  c.approach_contact_tolerance_m = p.get_real("approach_contact_tolerance_m");
-  c.max_close_duration_s = p.get_real("max_close_duration_s");
-  c.stall_speed_fraction = p.get_real("stall_speed_fraction");
-  c.stall_duration_s = p.get_real("stall_duration_s");
-  c.lift_height_m = p.get_real("lift_height_m");
-  c.lift_duration_s = p.get_real("lift_duration_s");
-  c.shake_directions_grasp = p.get_list("shake_directions_grasp");
-  c.shake_tug_duration_s = p.get_real("shake_tug_duration_s");
-  c.shake_force_scale = p.get_real("shake_force_scale");
-  c.hold_duration_s = p.get_real("hold_duration_s");
-  c.contact_distance_m = p.get_real("contact_distance_m");
-  c.slip_threshold_m = p.get_real("slip_threshold_m");
-  c.drop_distance_m = p.get_real("drop_distance_m");
-  c.drop_timeout_s = p.get_real("drop_timeout_s");
-  c.push_distance_m = p.get_real("push_distance_m");
-  c.settled_motion_m = p.get_real("settled_motion_m");
-  c.settled_window_s = p.get_real("settled_window_s");
-  c.min_tug_duration_s = p.get_real("min_tug_duration_s");
-  c.position_noise_m = p.get_real("position_noise_m");
-  c.angle_noise_rad = p.get_real("angle_noise_rad");
-  c.polyhedral_contact_max_vertices = static_cast<int>(p.get_int("polyhedral_contact_max_vertices"));
-  c.decomposition.cells_per_longest_axis = static_cast<int>(p.get_int("decomposition_cells"));
-  c.decomposition.convex_volume_ratio = p.get_real("convex_volume_ratio");
-  c.decomposition.max_hull_vertices = static_cast<int>(p.get_int("max_hull_vertices"));
-  c.decomposition.merge_tolerance = p.get_real("merge_tolerance");
-  c.trace_stride = static_cast<int>(p.get_int("trace_stride"));
+  CheckConfig c = read_config(describe, p);
   if (c.shake_directions_grasp.size() % 3 != 0) {
     throw Error("bullet_check: shake_directions_grasp must hold x,y,z triplets, got " +
                 std::to_string(c.shake_directions_grasp.size()) + " numbers");
@@ -772,13 +727,11 @@ CheckResult run_check(const CheckConfig& config, const CheckRequest& request, Rn
     auto steps_for = [dt](double duration_s) { return static_cast<int>(std::ceil(duration_s / dt - 1e-9)); };
 
     // Seeded perturbation of the grasp (robustness trials). Six draws always, so the stream
-    // consumed does not depend on the noise settings.
-    // Still std::normal_distribution (implementation-defined): with the Rng's standard_normal,
-    // CentredBoxGraspHoldsUnderPoseNoise slips on seed 5; left to the checker's owner.
-    std::normal_distribution<double> normal(0.0, 1.0);
+    // consumed does not depend on the noise settings; the Rng's fixed-algorithm normal, so the
+    // same seed gives the same perturbation with every standard library.
     Eigen::Vector3d dp, da;
-    for (int i = 0; i < 3; ++i) dp[i] = normal(rng);
-    for (int i = 0; i < 3; ++i) da[i] = normal(rng);
+    for (int i = 0; i < 3; ++i) dp[i] = standard_normal(rng);
+    for (int i = 0; i < 3; ++i) da[i] = standard_normal(rng);
     Eigen::Isometry3d T_world_grasp = request.grasp->T_world_grasp;
     T_world_grasp.linear() = Eigen::Quaterniond(T_world_grasp.linear()).normalized().toRotationMatrix();
     T_world_grasp.translation() += config.position_noise_m * dp;
@@ -855,8 +808,11 @@ CheckResult run_check(const CheckConfig& config, const CheckRequest& request, Rn
       if (object_force_world.squaredNorm() > 0) sim.object()->applyCentralForce(to_bt(object_force_world));
       sim.step();
       ++step_index;
-      solver_points += sim.manifold_points();
+      const int points = sim.manifold_points();
+      solver_points += points;
       manifolds_total += sim.manifold_count();
+      diag.values[phase + "_steps"] += 1;
+      diag.values[phase + "_points"] += points;
       write_frame();
     };
     const int gripper_roles = (1 << kRolePalm) | (1 << kRoleFinger);
