@@ -8,6 +8,7 @@
 //   steps, points     physics steps of the check, mean contact points per step (each point is a
 //                     normal and two friction rows of the solver: the main cost driver);
 //   manifolds         mean contact manifolds per step (one per piece pair whose boxes overlap);
+//   n_<phase>, pts_<phase>  steps of each phase and its mean contact points a step (last check);
 //   pieces            convex pieces of the object after merging;
 //   label             the outcome, or "UNEXPECTED ..." when it differs from the expected one.
 // Run: build/bench/bullet_check_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -51,6 +52,7 @@ void run(benchmark::State& state, const Scene& scene, const Grasp& grasp, const 
   std::map<std::string, double> phase_s;
   std::string outcome;
   double steps = 0, points = 0, manifolds = 0, pieces = 0;
+  std::map<std::string, double> phase_steps, phase_points;  // of the last check
   for (auto _ : state) {
     Rng rng(1);
     const CheckResult r = run_check(config, request, rng);
@@ -61,12 +63,21 @@ void run(benchmark::State& state, const Scene& scene, const Grasp& grasp, const 
     points = v.count("contact_points_per_step") ? v.at("contact_points_per_step") : 0;
     manifolds = v.count("manifolds_per_step") ? v.at("manifolds_per_step") : 0;
     pieces = v.count("convex_pieces") ? v.at("convex_pieces") : 0;
+    for (const char* phase : {"settle", "approach", "close", "lift", "shake", "hold"}) {
+      const std::string p(phase);
+      phase_steps[p] = v.count(p + "_steps") ? v.at(p + "_steps") : 0;
+      phase_points[p] = v.count(p + "_contact_points") ? v.at(p + "_contact_points") : 0;
+    }
     benchmark::DoNotOptimize(r.slip_m);
   }
   for (const auto& [name, s] : phase_s) state.counters[name + "_ms"] = 1e3 * s / state.iterations();
   // CPU time per iteration is only known to the reporter; kIsIterationInvariantRate divides by it.
   state.counters["checks_per_s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["steps"] = steps;
+  for (const auto& [phase, n] : phase_steps) {
+    state.counters["n_" + phase] = n;
+    state.counters["pts_" + phase] = n > 0 ? phase_points[phase] / n : 0.0;
+  }
   state.counters["points"] = points;
   state.counters["manifolds"] = manifolds;
   state.counters["pieces"] = pieces;

@@ -36,6 +36,9 @@ void describe(ParamVisitor& v, CheckConfig& c) {
          "Fixed physics step; 240 Hz holds grasps at 17-50 ms a check (shared/notes/bullet.md).");
   v.integer("solver_iterations", c.solver_iterations, 1, 1000,
             "Sequential-impulse iterations per step; more converge finger forces better, cost linearly.");
+  v.real("free_motion_residual", c.free_motion_residual, "", 0.0, 1.0,
+         "Settle and approach only: a step's iterations stop once one changes the impulses by less than "
+         "this (squared, summed over rows; Bullet's least-squares residual); 0: always all iterations.");
   v.real("collision_margin_m", c.collision_margin_m, "m", 0.0, 0.01,
          "Margin of every convex shape; Bullet's 0.04 m hull default would float objects.");
   v.real("finger_friction", c.finger_friction, "", 0.0, 5.0,
@@ -78,9 +81,10 @@ void describe(ParamVisitor& v, CheckConfig& c) {
   v.real("max_close_duration_s", c.max_close_duration_s, "s", 0.01, 10.0,
          "Closing ends (and is evaluated) after this even without a stall.");
   v.real("stall_speed_fraction", c.stall_speed_fraction, "", 0.0, 1.0,
-         "A finger joint is stalled below this fraction of its commanded speed.");
+         "A finger joint is stalled when its mean speed over stall_duration_s is below this fraction "
+         "of its commanded speed.");
   v.real("stall_duration_s", c.stall_duration_s, "s", 0.0, 1.0,
-         "All finger joints stalled this long ends the closing.");
+         "Window of the stall test: all finger joints stalled over it ends the closing.");
   v.real("lift_height_m", c.lift_height_m, "m", 0.0, 2.0, "Lift along world +z (issue 5: 0.15 m).");
   v.real("lift_duration_s", c.lift_duration_s, "s", 0.01, 10.0, "Duration of the smooth (cubic) lift.");
   v.list("shake_directions_grasp", c.shake_directions_grasp, "",
@@ -517,15 +521,28 @@ class Sim {
       j.motor->setVelocityTarget(btScalar(j.close_speed), 1.0);
     }
   }
-  /// True when every finger joint moves slower than `fraction` of its commanded speed.
-  bool fingers_stalled(double fraction) const {
-    for (const auto& j : fingers_) {
-      if (std::abs(gripper_->getJointVel(j.link)) > fraction * std::abs(j.close_speed)) return false;
+  /// The finger joints' positions, in closing order [m or rad].
+  std::vector<double> finger_positions() const {
+    std::vector<double> q;
+    for (const auto& j : fingers_) q.push_back(gripper_->getJointPos(j.link));
+    return q;
+  }
+  /// True when every finger joint has moved less than `fraction` x its commanded speed x
+  /// `window_s` since `q_then` (its mean speed over the window is below that fraction). The mean,
+  /// not the speed of one step: a strong hand's phalanx pressed on the object vibrates by more
+  /// than 5 % of its closing speed from step to step while it makes no progress.
+  bool fingers_stalled_since(const std::vector<double>& q_then, double fraction, double window_s) const {
+    for (std::size_t k = 0; k < fingers_.size(); ++k) {
+      const double moved = std::abs(gripper_->getJointPos(fingers_[k].link) - q_then[k]);
+      if (moved > fraction * std::abs(fingers_[k].close_speed) * window_s) return false;
     }
     return true;
   }
 
   void step() { world_->stepSimulation(btScalar(config_.time_step_s), 0, btScalar(config_.time_step_s)); }
+  /// A step's solver iterations stop once one iteration changes the impulses by less than this,
+  /// squared and summed over the rows (Bullet's least-squares residual; 0: always all iterations).
+  void set_residual_threshold(double r) { world_->getSolverInfo().m_leastSquaresResidualThreshold = btScalar(r); }
 
   /// Contact points in all manifolds (each one becomes a normal and two friction rows of the solver).
   int manifold_points() const {
@@ -811,8 +828,9 @@ CheckResult run_check(const CheckConfig& config, const CheckRequest& request, Rn
       const int points = sim.manifold_points();
       solver_points += points;
       manifolds_total += sim.manifold_count();
-      diag.values[phase + "_steps"] += 1;
-      diag.values[phase + "_points"] += points;
+      // Steps and contact points (each a solver row group) per phase: where the time goes.
+      diag.count(phase + "_steps");
+      diag.count(phase + "_contact_points", points);
       write_frame();
     };
     const int gripper_roles = (1 << kRolePalm) | (1 << kRoleFinger);
@@ -840,7 +858,10 @@ CheckResult run_check(const CheckConfig& config, const CheckRequest& request, Rn
     };
 
     // ---- Settle and approach: the palm moves from the pre-grasp pose to the grasp along z_G.
+    // Nothing touches the gripper here (a touch ends the check), and the resting object's rows
+    // converge to 1e-14 within 30 iterations: stop once converged.
     auto t_phase = Clock::now();
+    sim.set_residual_threshold(config.free_motion_residual);
     for (int i = 0, n = steps_for(config.settle_duration_s); i < n; ++i) {
       advance();
       if (approach_blocked()) {
@@ -873,21 +894,30 @@ CheckResult run_check(const CheckConfig& config, const CheckRequest& request, Rn
     t_phase = Clock::now();
     phase = "close";
     sim.close_fingers();
+    // Grasping contacts never converge to a small residual (it levels off near 3e-3 after about
+    // ten iterations, measured): every iteration from here on.
+    sim.set_residual_threshold(0.0);
     const Eigen::Vector3d object_settled_world = sim.T_world_object().translation();
     double max_push_m = 0.0;  // object displacement from its settled place while closing
     {
       const int n = steps_for(config.max_close_duration_s);
       const int stall_needed = std::max(1, steps_for(config.stall_duration_s));
       const int min_steps = steps_for(0.05);  // motors need a few steps to start moving
-      int stalled = 0, i = 0;
+      // Finger joint positions of the last stall_needed + 1 steps: slot(i - stall_needed) == slot(i + 1).
+      std::vector<std::vector<double>> q_recent(static_cast<std::size_t>(stall_needed) + 1, sim.finger_positions());
+      auto slot = [&](int k) { return static_cast<std::size_t>(k % (stall_needed + 1)); };
+      bool stalled = false;
+      int i = 0;
       for (; i < n; ++i) {
         advance();
         max_push_m = std::max(max_push_m, (sim.T_world_object().translation() - object_settled_world).norm());
-        stalled = sim.fingers_stalled(config.stall_speed_fraction) ? stalled + 1 : 0;
-        if (i >= min_steps && stalled >= stall_needed) break;
+        q_recent[slot(i)] = sim.finger_positions();
+        stalled = i >= stall_needed &&
+                  sim.fingers_stalled_since(q_recent[slot(i + 1)], config.stall_speed_fraction, stall_needed * dt);
+        if (i >= min_steps && stalled) break;
       }
       diag.values["close_s"] = (i + 1) * dt;
-      diag.values["close_stalled"] = stalled >= stall_needed ? 1.0 : 0.0;
+      diag.values["close_stalled"] = stalled ? 1.0 : 0.0;
     }
     diag.add_time("close", seconds_since(t_phase));
     const int closing_contacts = sim.count_contacts(1 << kRoleFinger, 1 << kRoleObject, config.contact_distance_m);

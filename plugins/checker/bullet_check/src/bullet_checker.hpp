@@ -19,6 +19,9 @@ struct CheckConfig {
   // Integration (fixed, so runs are bit-for-bit repeatable).
   double time_step_s = 1.0 / 240.0;  ///< fixed physics step [s]
   int solver_iterations = 30;        ///< sequential-impulse iterations per step [-]
+  /// Settle and approach (free motion) only: a step's iterations stop once one changes the
+  /// impulses by less than this, squared and summed over the rows [(N s)^2]; 0: all iterations.
+  double free_motion_residual = 1e-9;
   double collision_margin_m = 0.001; ///< margin of every convex shape [m] (Bullet's 0.04 default floats objects)
   /// Object pieces with at most this many hull vertices (and every box, when > 0) collide by
   /// separating axes and face clipping (full contact patches) instead of GJK's point a step [-].
@@ -53,8 +56,8 @@ struct CheckConfig {
   double approach_speed_mps = 0.2;     ///< approach speed along z_G [m/s]
   double approach_contact_tolerance_m = 0.0;  ///< gripper contact distance below which the approach collides [m]
   double max_close_duration_s = 1.0;   ///< closing gives up (and evaluates) after this [s]
-  double stall_speed_fraction = 0.05;  ///< a finger joint stalls below this fraction of its commanded speed [-]
-  double stall_duration_s = 0.05;      ///< all finger joints stalled this long ends the closing [s]
+  double stall_speed_fraction = 0.05;  ///< a finger joint stalls when its mean speed over the window is below this fraction of its commanded speed [-]
+  double stall_duration_s = 0.05;      ///< window of the stall test; all finger joints stalled over it ends the closing [s]
   double lift_height_m = 0.15;         ///< lift along world +z [m]
   double lift_duration_s = 0.5;        ///< smooth (cubic) lift profile duration [s]
   /// Tug directions in the grasp frame G, as triplets (x, y, z); each is normalised. Default:
@@ -74,7 +77,9 @@ struct CheckConfig {
   /// over the last `settled_window_s` (quasi-static: the rest of the phase changes nothing) [m].
   double settled_motion_m = 1e-4;
   double settled_window_s = 0.05;      ///< window of the settled test [s]
-  double min_tug_duration_s = 0.15;    ///< a tug or hold lasts at least this before it may end early [s]
+  /// A tug or the hold lasts at least this before it may end early [s]: one settled window
+  /// after the load's onset and two steps, since the contacts answer a step load within a step.
+  double min_tug_duration_s = 0.06;
 
   // Robustness trials.
   double position_noise_m = 0.0;  ///< std-dev of a seeded perturbation of the grasp position, each axis [m]
