@@ -2,12 +2,14 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <Eigen/QR>
 
 extern "C" {
 #include <glpk.h>
 #include <libqhull_r/qhull_ra.h>
 }
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -142,6 +144,111 @@ Wrenches minkowski_sum_with_zero(const Wrenches& scaled, const std::vector<int>&
     }
   }
   return sums;
+}
+
+namespace {
+
+/// A face of one contact's polytope P = conv({0} u W) by a basis of its direction space.
+struct Face {
+  int dim = 0;
+  std::array<Wrench, 4> basis;
+};
+
+/// Faces of dimension 1 to 4 of P, indexed by dimension. W holds the k cone edges r_j (a
+/// regular polygon about the normal force) and the torsion rays a+ and a-: these are the vertices
+/// of a bipyramid B over the polygon, and P is the pyramid with apex 0 over B. Its faces are B's
+/// faces G and the cones conv({0} u G).
+std::array<std::vector<Face>, 5> contact_faces(const Wrenches& W, int k) {
+  std::array<std::vector<Face>, 5> faces;
+  auto add = [&faces](std::initializer_list<Wrench> basis) {
+    Face f;
+    f.basis.fill(Wrench::Zero());
+    for (const Wrench& b : basis) f.basis[static_cast<std::size_t>(f.dim++)] = b;
+    faces[static_cast<std::size_t>(f.dim)].push_back(f);
+  };
+  auto r = [&W, k](int j) -> Wrench { return W.col(j % k); };
+  for (int j = 0; j < k; ++j) {
+    add({r(j + 1) - r(j)});  // polygon edge
+    add({r(j)});             // edge from the apex 0
+    add({r(j), r(j + 1)});   // cone over a polygon edge
+  }
+  for (int s = 0; s < 2; ++s) {
+    const Wrench a = W.col(k + s);
+    add({a});
+    for (int j = 0; j < k; ++j) {
+      add({r(j) - a});                // bipyramid edge to the torsion vertex
+      add({r(j) - a, r(j + 1) - a});  // bipyramid triangle
+      add({a, r(j)});                 // cone over that edge
+      add({a, r(j), r(j + 1)});       // cone over that triangle
+    }
+  }
+  add({r(1) - r(0), r(2) - r(0), W.col(k) - W.col(k + 1)});  // B
+  add({r(0), r(1), r(2), W.col(k)});                          // P
+  return faces;
+}
+
+/// Determinant of the n x n matrix B without row `skip` (B is (n + 1) x n, n <= 4).
+double minor_without_row(const Eigen::Matrix<double, 5, 4>& B, int n, int skip) {
+  Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
+  for (int i = 0, row = 0; i <= n; ++i) {
+    if (i == skip) continue;
+    M.row(row++).head(n) = B.row(i).head(n);
+  }
+  switch (n) {
+    case 1: return M(0, 0);
+    case 2: return M.topLeftCorner<2, 2>().determinant();
+    case 3: return M.topLeftCorner<3, 3>().determinant();
+    default: return M.determinant();
+  }
+}
+
+}  // namespace
+
+double epsilon_linf_two_contacts(const Wrenches& scaled, const std::vector<int>& contact_of, const WrenchModel& model) {
+  // Two point contacts never span 6 dimensions (no torque about the line through them).
+  const int k = model.cone_edges;
+  const int per_contact = k + 2;
+  if (model.model != ContactModel::soft_finger || k < 3 || !(torsion_coefficient_m(model) > 0) ||
+      scaled.cols() != 2 * per_contact ||
+      contact_of.size() != static_cast<std::size_t>(scaled.cols()) || contact_of.front() != 0 || contact_of.back() != 1) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  const Wrenches W0 = scaled.leftCols(per_contact), W1 = scaled.rightCols(per_contact);
+  const auto faces0 = contact_faces(W0, k), faces1 = contact_faces(W1, k);
+  double epsilon = std::numeric_limits<double>::infinity();
+  // Support of P_0 + P_1 (each contains 0) along +v and -v, per unit length of v.
+  auto consider = [&](const Wrench& v) {
+    const double norm = v.norm();
+    const Eigen::VectorXd d0 = W0.transpose() * v, d1 = W1.transpose() * v;
+    const double up = std::max(0.0, d0.maxCoeff()) + std::max(0.0, d1.maxCoeff());
+    const double down = std::max(0.0, -d0.minCoeff()) + std::max(0.0, -d1.minCoeff());
+    epsilon = std::min(epsilon, std::min(up, down) / norm);
+  };
+  for (int a = 1; a <= 4; ++a) {
+    const int b = 5 - a;
+    for (const Face& f0 : faces0[static_cast<std::size_t>(a)]) {
+      // Orthonormal complement of F_0's directions; the normal is in it and orthogonal to F_1's.
+      Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 4> A(6, a);
+      for (int i = 0; i < a; ++i) A.col(i) = f0.basis[static_cast<std::size_t>(i)];
+      const Eigen::HouseholderQR<Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 4>> qr(A);
+      const Eigen::Matrix<double, 6, 6> Q = qr.householderQ();
+      const auto complement = Q.rightCols(6 - a);
+      for (const Face& f1 : faces1[static_cast<std::size_t>(b)]) {
+        Eigen::Matrix<double, 5, 4> B = Eigen::Matrix<double, 5, 4>::Zero();  // F_1's basis in the complement
+        double scale = 1.0;
+        for (int i = 0; i < b; ++i) {
+          B.col(i).head(b + 1) = complement.transpose() * f1.basis[static_cast<std::size_t>(i)];
+          scale *= B.col(i).head(b + 1).norm();
+        }
+        // The complement's direction orthogonal to F_1: generalised cross product of B's columns.
+        Eigen::Matrix<double, 5, 1> y = Eigen::Matrix<double, 5, 1>::Zero();
+        for (int j = 0; j <= b; ++j) y[j] = (j % 2 == 0 ? 1.0 : -1.0) * minor_without_row(B, b, j);
+        if (!(y.head(b + 1).norm() > 1e-9 * scale)) continue;  // dependent directions: no facet
+        consider(complement * y.head(b + 1));
+      }
+    }
+  }
+  return epsilon;
 }
 
 LoadCapacity::LoadCapacity(const Wrenches& primitive, const std::vector<int>& side_of, int sides,

@@ -60,6 +60,18 @@ HullQuality hull_quality(const Wrenches& scaled);
 Wrenches minkowski_sum_with_zero(const Wrenches& scaled, const std::vector<int>& contact_of, int contacts,
                                  long max_points);
 
+/// Ferrari & Canny's epsilon of GraspIt!'s L-infinity GWS of exactly two soft-finger contacts,
+/// exact, without the Minkowski sum (docs/physics_check.md, "Quality"). The GWS is P_0 + P_1,
+/// P_i = conv({0} u contact i's primitive wrenches); each facet of a Minkowski sum is F_0 + F_1
+/// for faces F_i whose direction spaces are independent and add up to 5 dimensions, so its normal
+/// is among the normals of those face pairs, whose faces are known from the cone's structure (a
+/// pyramid with apex 0 over the bipyramid of the cone-edge polygon and the two torsion rays). epsilon = min over unit v of the support function h(v) = sum_i max(0,
+/// max_j v . w_ij), and every v gives h(v) >= epsilon, so the minimum over the candidate
+/// normals is epsilon. `scaled` and `contact_of` as primitive_wrenches() lays them out (scaled);
+/// the wrenches must span 6 dimensions. NaN when not applicable (not two contacts, not soft
+/// fingers, fewer than 3 cone edges, no friction or no patch).
+double epsilon_linf_two_contacts(const Wrenches& scaled, const std::vector<int>& contact_of, const WrenchModel& model);
+
 /// Largest alpha such that the contacts can balance alpha x `load` (the load's wrench on the
 /// object, N and N m about the centre of mass) with normal forces whose sum per side is at most
 /// `grip_force_n` (linear programme, GLPK). Returns 0 when only alpha = 0 is feasible.

@@ -49,7 +49,7 @@ std::vector<ParamSpec> param_specs() {
       real_param("shake_force_scale", d.shake_force_scale, "", 0.0, 100.0,
                  "Tug force as a multiple of the object's weight (bullet_check's default 1)."),
       int_param("linf_max_points", d.linf_max_points, 0, 1000000,
-                "Largest Minkowski sum (prod of wrenches + 1 per contact) hulled for the L-infinity epsilon; above: not computed."),
+                "L-infinity epsilon: two soft fingers exactly from face pairs; otherwise the largest Minkowski sum (prod of wrenches + 1 per contact) hulled, above: not computed; 0: off."),
   };
 }
 
@@ -234,6 +234,21 @@ std::vector<Wrench> protocol_loads(const CheckConfig& config, double mass_kg, co
   return loads;
 }
 
+/// GraspIt!'s L-infinity epsilon, or NaN when not computed: exactly from the face pairs for two
+/// soft fingers, else from Qhull on the Minkowski sum when it has at most `max_points` points
+/// (0 turns the L-infinity epsilon off). Wrenches spanning fewer than 6 dimensions give 0.
+double linf_epsilon(const Wrenches& scaled, const std::vector<int>& contact_of, int contacts, const WrenchModel& model,
+                    const HullQuality& l1, long max_points) {
+  if (max_points <= 0) return std::nan("");
+  if (l1.rank < 6) return 0.0;
+  if (contacts == 2) {
+    const double epsilon = epsilon_linf_two_contacts(scaled, contact_of, model);
+    if (!std::isnan(epsilon)) return epsilon;
+  }
+  const Wrenches sums = minkowski_sum_with_zero(scaled, contact_of, contacts, max_points);
+  return sums.cols() > 0 ? hull_quality(sums).epsilon : std::nan("");
+}
+
 }  // namespace
 
 CheckResult run_check(const CheckConfig& config, const CheckRequest& request) {
@@ -317,14 +332,10 @@ CheckResult run_check(const CheckConfig& config, const CheckRequest& request) {
     diag.values["wrenches"] = static_cast<double>(W.cols());
     diag.values["characteristic_length_m"] = length_m;
     diag.values["friction"] = model.friction;
-    const Wrenches sums = minkowski_sum_with_zero(scaled, contact_of, static_cast<int>(closed.contacts.size()),
-                                                  config.linf_max_points);
-    if (sums.cols() > 0) {
-      const HullQuality linf = hull_quality(sums);
-      diag.values["epsilon_linf"] = linf.epsilon;
-      diag.values["volume_linf"] = linf.volume;
-    }
-    diag.values["linf_computed"] = sums.cols() > 0 ? 1.0 : 0.0;
+    const double epsilon_linf = linf_epsilon(scaled, contact_of, static_cast<int>(closed.contacts.size()), model, l1,
+                                             config.linf_max_points);
+    if (!std::isnan(epsilon_linf)) diag.values["epsilon_linf"] = epsilon_linf;
+    diag.values["linf_computed"] = std::isnan(epsilon_linf) ? 0.0 : 1.0;
     diag.add_time("gws", seconds_since(t_phase));
 
     // ---- Loads: can the grip force resist gravity and each tug?

@@ -30,7 +30,8 @@ struct CheckConfig {
   /// Tug directions in the grasp frame as x, y, z triplets (bullet_check's default: ACRONYM's five).
   std::vector<double> shake_directions_grasp{0, 0, 1, 0, 2, 1, 0, -2, 1, 2, 0, 1, -2, 0, 1};
   double shake_force_scale = 1.0;  ///< tug force as a multiple of the object's weight [-]
-  long linf_max_points = 1000;     ///< largest Minkowski sum built for the L-infinity GWS [-]
+  /// L-infinity epsilon beyond two soft fingers: largest Minkowski sum hulled; 0 turns it off [-]
+  long linf_max_points = 1000;
 };
 
 std::vector<ParamSpec> param_specs();

@@ -4,9 +4,12 @@
 
 #include <Eigen/LU>
 
+#include <graspbench/rng.hpp>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 namespace graspbench::wrench_check {
 namespace {
@@ -178,6 +181,71 @@ TEST(Gws, MinkowskiSumCountsEveryChoiceIncludingNone) {
   const Wrenches W = primitive_wrenches(antipodal(0.02), m, &of);
   EXPECT_EQ(minkowski_sum_with_zero(W, of, 2, 1000).cols(), 25);
   EXPECT_EQ(minkowski_sum_with_zero(W, of, 2, 24).cols(), 0);  // over the cap: not built
+}
+
+// ---- L-infinity epsilon of two contacts from the face pairs, against Qhull on the Minkowski sum
+// (GraspIt!'s construction, the method before). Random two-contact grasps: contact points within
+// 3 cm of the centre of mass, normals within ~35 degrees of opposing, soft fingers of each cone
+// size, friction and patch; a good part is not in force closure (epsilon 0 then).
+
+Vec3 random_unit(Rng& rng) {
+  const Vec3 v(standard_normal(rng), standard_normal(rng), standard_normal(rng));
+  return v.normalized();
+}
+
+TEST(Gws, LinfEpsilonFromFacePairsEqualsTheMinkowskiHull) {
+  Rng rng = make_rng(14, 0, "linf");
+  double max_deviation = 0;
+  int in_closure = 0;
+  const int cases = 60;
+  for (int i = 0; i < cases; ++i) {
+    WrenchModel m;
+    m.cone_edges = 4 + 2 * (i % 3);  // 4, 6, 8: up to 11 x 11 sums
+    m.friction = uniform_real(rng, 0.2, 1.2);
+    m.patch_radius_m = uniform_real(rng, 0.002, 0.015);
+    m.centre_of_mass_m = 0.01 * Vec3(standard_normal(rng), standard_normal(rng), standard_normal(rng));
+    const Vec3 axis = random_unit(rng);
+    std::vector<Contact> contacts;
+    for (int side = 0; side < 2; ++side) {
+      const double s = side == 0 ? 1.0 : -1.0;
+      const Vec3 p = s * 0.03 * axis + 0.01 * Vec3(standard_normal(rng), standard_normal(rng), standard_normal(rng));
+      const Vec3 n = (s * axis + 0.35 * random_unit(rng)).normalized();
+      contacts.push_back({p, n, side, 0});
+    }
+    std::vector<int> of;
+    Wrenches W = primitive_wrenches(contacts, m, &of);
+    W.bottomRows<3>() /= 0.05;
+    const HullQuality l1 = hull_quality(W);
+    ASSERT_EQ(l1.rank, 6);
+    in_closure += l1.force_closure ? 1 : 0;
+    const HullQuality minkowski = hull_quality(minkowski_sum_with_zero(W, of, 2, 1000));
+    ASSERT_TRUE(minkowski.error.empty()) << minkowski.error;
+    const double faces = epsilon_linf_two_contacts(W, of, m);
+    ASSERT_TRUE(std::isfinite(faces)) << "case " << i;
+    EXPECT_GE(faces, 0.0);  // the origin (no force anywhere) is in the L-infinity GWS
+    EXPECT_NEAR(faces, std::max(minkowski.epsilon, 0.0), 1e-9) << "case " << i;
+    max_deviation = std::max(max_deviation, std::abs(faces - std::max(minkowski.epsilon, 0.0)));
+  }
+  // Both kinds of grasp were drawn.
+  EXPECT_GT(in_closure, cases / 5);
+  EXPECT_LT(in_closure, cases - cases / 5);
+  std::printf("L-infinity epsilon, face pairs vs Minkowski hull: max |deviation| %.3g over %d grasps (%d in closure)\n",
+              max_deviation, cases, in_closure);
+}
+
+TEST(Gws, LinfEpsilonFromFacePairsDeclinesWhatItDoesNotModel) {
+  WrenchModel m;
+  std::vector<int> of;
+  for (ContactModel model : {ContactModel::frictionless, ContactModel::point}) {
+    m.model = model;
+    const Wrenches W = primitive_wrenches(antipodal(0.03), m, &of);
+    EXPECT_TRUE(std::isnan(epsilon_linf_two_contacts(W, of, m)));
+  }
+  m.model = ContactModel::soft_finger;
+  std::vector<Contact> three = antipodal(0.03);
+  three.push_back({Vec3(0.03, 0, 0), Vec3(1, 0, 0), 0, 1});
+  const Wrenches W = primitive_wrenches(three, m, &of);
+  EXPECT_TRUE(std::isnan(epsilon_linf_two_contacts(W, of, m)));
 }
 
 }  // namespace
