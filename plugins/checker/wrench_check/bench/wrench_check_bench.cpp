@@ -8,6 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <map>
 
 namespace graspbench::wrench_check {
@@ -82,6 +83,45 @@ void BM_WrenchMugParallelJaw(benchmark::State& state) {
       config);
 }
 BENCHMARK(BM_WrenchMugParallelJaw)->Arg(1000)->Arg(0)->ArgName("linf_max_points")->Unit(benchmark::kMicrosecond);
+
+// ---- The L-infinity epsilon alone, both methods on the same wrenches: two soft contacts 4 cm
+// either side of the centre of mass, normals 10 degrees off opposing, mu 0.5, 6 cone edges,
+// torque scale 6 cm (9 x 9 = 81 Minkowski points).
+struct TwoContacts {
+  Wrenches scaled;
+  std::vector<int> contact_of;
+  WrenchModel model;
+};
+
+TwoContacts two_contacts() {
+  TwoContacts t;
+  t.model.friction = 0.5;
+  const double tilt = 10.0 * M_PI / 180.0;
+  const std::vector<Contact> contacts{
+      {Eigen::Vector3d(0.005, 0.04, 0.01), Eigen::Vector3d(std::sin(tilt), std::cos(tilt), 0), 0, 0},
+      {Eigen::Vector3d(-0.003, -0.04, 0.0), Eigen::Vector3d(0, -std::cos(tilt), std::sin(tilt)), 1, 0}};
+  t.scaled = primitive_wrenches(contacts, t.model, &t.contact_of);
+  t.scaled.bottomRows<3>() /= 0.06;
+  return t;
+}
+
+void BM_LinfEpsilonFacePairs(benchmark::State& state) {
+  const TwoContacts t = two_contacts();
+  double epsilon = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(epsilon = epsilon_linf_two_contacts(t.scaled, t.contact_of, t.model));
+  state.counters["epsilon"] = epsilon;
+}
+BENCHMARK(BM_LinfEpsilonFacePairs)->Unit(benchmark::kMicrosecond);
+
+void BM_LinfEpsilonMinkowskiHull(benchmark::State& state) {
+  const TwoContacts t = two_contacts();
+  double epsilon = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(epsilon = hull_quality(minkowski_sum_with_zero(t.scaled, t.contact_of, 2, 1000)).epsilon);
+  }
+  state.counters["epsilon"] = epsilon;
+}
+BENCHMARK(BM_LinfEpsilonMinkowskiHull)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace graspbench::wrench_check

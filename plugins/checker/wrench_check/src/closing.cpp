@@ -103,6 +103,13 @@ Section slab_section(const std::vector<Vec3>& V, const Mesh& mesh, const MeshFac
   return s;
 }
 
+/// The section projected for the other side: slab_section(..., -side) of the same slab.
+Section mirrored(Section s) {
+  for (auto& pt : s.points) pt.p.x() = -pt.p.x();
+  for (auto& seg : s.segments) seg.a.x() = -seg.a.x(), seg.b.x() = -seg.b.x();
+  return s;
+}
+
 // ---- First touch of a moving rectangle. ---------------------------------------------------------
 
 struct Hit {
@@ -206,25 +213,50 @@ bool first_contact(const std::vector<Hit>& hits, double tolerance, const Vec3& f
   return true;
 }
 
+/// A strictly increasing function of ccw_angle(a, b) on [0, 2 pi), in [0, 4): the "diamond
+/// angle" of (a . b, a x b). No atan2, so the closest of many candidate touches is cheap to find.
+double ccw_pseudo_angle(const Vec2& a, const Vec2& b) {
+  const double x = a.dot(b), y = cross2(a, b);
+  if (x == 0 && y == 0) return 0;  // atan2(0, 0) = 0
+  if (y >= 0) return x >= 0 ? y / (x + y) : 1 - x / (-x + y);
+  return x < 0 ? 2 - y / (-x - y) : 3 + x / (x - y);
+}
+
 /// Smallest rotation (<= max_delta) at which the rectangle [a0, a1] x [b0, b1] about `centre`,
 /// starting at angle 0, first touches the section; the closed forms of rotating_hits() without
-/// recording the hits.
+/// recording the hits. The candidates are compared by pseudo-angle; atan2 runs once.
 double first_touch_angle(const Section& s, const Vec2& centre, double a0, double a1, double b0, double b1,
                          double max_delta) {
   const Vec2 corners[4] = {{a0, b0}, {a1, b0}, {a1, b1}, {a0, b1}};
   double r_max = 0;
   for (const auto& k : corners) r_max = std::max(r_max, k.norm());
   const double r_max2 = r_max * r_max;
-  double best = max_delta;
+  // Distances from the centre that each rectangle edge covers: a circle outside them misses it.
+  double edge_lo[4], edge_hi[4];
+  for (int e = 0; e < 4; ++e) {
+    const Vec2 &p = corners[e], &q = corners[(e + 1) % 4];
+    const Vec2 d = q - p;
+    const double t = std::clamp(-p.dot(d) / std::max(d.squaredNorm(), 1e-300), 0.0, 1.0);
+    edge_lo[e] = (p + t * d).norm();
+    edge_hi[e] = std::max(p.norm(), q.norm());
+  }
+  const double max_pseudo = ccw_pseudo_angle(Vec2(1, 0), Vec2(std::cos(max_delta), std::sin(max_delta)));
+  double best = max_pseudo;
+  Vec2 best_from(1, 0), best_to(1, 0);
+  auto offer = [&](const Vec2& from, const Vec2& to) {
+    const double p = ccw_pseudo_angle(from, to);
+    if (p < best) best = p, best_from = from, best_to = to;
+  };
   for (const auto& pt : s.points) {
     const Vec2 d0 = pt.p - centre;
     if (d0.squaredNorm() > r_max2) continue;
     if (d0.x() > a0 && d0.x() < a1 && d0.y() > b0 && d0.y() < b1) continue;
     const double r = d0.norm();
     for (int e = 0; e < 4; ++e) {
+      if (r < edge_lo[e] || r > edge_hi[e]) continue;
       double ts[2];
       const int n = circle_segment(corners[e], corners[(e + 1) % 4], r, ts);
-      for (int i = 0; i < n; ++i) best = std::min(best, ccw_angle(corners[e] + ts[i] * (corners[(e + 1) % 4] - corners[e]), d0));
+      for (int i = 0; i < n; ++i) offer(corners[e] + ts[i] * (corners[(e + 1) % 4] - corners[e]), d0);
     }
   }
   for (const auto& seg : s.segments) {
@@ -238,10 +270,10 @@ double first_touch_angle(const Section& s, const Vec2& centre, double a0, double
     for (const auto& k : corners) {
       double ts[2];
       const int n = circle_segment(a, b, k.norm(), ts);
-      for (int i = 0; i < n; ++i) best = std::min(best, ccw_angle(k, a + ts[i] * (b - a)));
+      for (int i = 0; i < n; ++i) offer(k, a + ts[i] * (b - a));
     }
   }
-  return best;
+  return best < max_pseudo ? std::min(max_delta, ccw_angle(best_from, best_to)) : max_delta;
 }
 
 /// Proximal angle at which the straight finger (hinge at `hinge`, both phalanges) first touches,
@@ -419,8 +451,11 @@ ClosingResult close_gripper(const GripperModel& g, const Grasp& grasp, const std
   const double t = g.finger_thickness_m;
   std::vector<Hit> hits;
   Section sections[2];
-  for (int side = 0; side < 2; ++side) {
-    sections[side] = slab_section(V, mesh, facts, R_G_object, 0.5 * side_width(g, side), side == 0 ? 1.0 : -1.0);
+  sections[0] = slab_section(V, mesh, facts, R_G_object, 0.5 * side_width(g, 0), 1.0);
+  if (side_width(g, 1) == side_width(g, 0)) {
+    sections[1] = mirrored(sections[0]);  // the same slab, seen from the -y side
+  } else {
+    sections[1] = slab_section(V, mesh, facts, R_G_object, 0.5 * side_width(g, 1), -1.0);
   }
   double shift = 0;  // of the under-actuated gripper along y_G, so that both fingers touch alike
   if (g.type == GripperType::under_actuated && config.couple_fingers) {

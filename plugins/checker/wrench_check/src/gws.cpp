@@ -213,38 +213,41 @@ double epsilon_linf_two_contacts(const Wrenches& scaled, const std::vector<int>&
       contact_of.size() != static_cast<std::size_t>(scaled.cols()) || contact_of.front() != 0 || contact_of.back() != 1) {
     return std::numeric_limits<double>::quiet_NaN();
   }
-  const Wrenches W0 = scaled.leftCols(per_contact), W1 = scaled.rightCols(per_contact);
+  // Fixed-capacity types: no heap in the loop over the ~800 face pairs.
+  using ContactWrenches = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 66>;
+  using Dots = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 66, 1>;
+  const ContactWrenches W0 = scaled.leftCols(per_contact), W1 = scaled.rightCols(per_contact);
   const auto faces0 = contact_faces(W0, k), faces1 = contact_faces(W1, k);
   double epsilon = std::numeric_limits<double>::infinity();
   // Support of P_0 + P_1 (each contains 0) along +v and -v, per unit length of v.
   auto consider = [&](const Wrench& v) {
-    const double norm = v.norm();
-    const Eigen::VectorXd d0 = W0.transpose() * v, d1 = W1.transpose() * v;
+    const Dots d0 = W0.transpose() * v, d1 = W1.transpose() * v;
     const double up = std::max(0.0, d0.maxCoeff()) + std::max(0.0, d1.maxCoeff());
     const double down = std::max(0.0, -d0.minCoeff()) + std::max(0.0, -d1.minCoeff());
-    epsilon = std::min(epsilon, std::min(up, down) / norm);
+    epsilon = std::min(epsilon, std::min(up, down) / v.norm());
   };
   for (int a = 1; a <= 4; ++a) {
     const int b = 5 - a;
     for (const Face& f0 : faces0[static_cast<std::size_t>(a)]) {
-      // Orthonormal complement of F_0's directions; the normal is in it and orthogonal to F_1's.
+      // Q's last 6 - a columns: an orthonormal complement of F_0's directions. The normal lies
+      // in it, orthogonal to F_1's directions.
       Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 4> A(6, a);
       for (int i = 0; i < a; ++i) A.col(i) = f0.basis[static_cast<std::size_t>(i)];
       const Eigen::HouseholderQR<Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 4>> qr(A);
-      const Eigen::Matrix<double, 6, 6> Q = qr.householderQ();
-      const auto complement = Q.rightCols(6 - a);
+      const Eigen::Matrix<double, 6, 6> Qt = Eigen::Matrix<double, 6, 6>(qr.householderQ()).transpose();
       for (const Face& f1 : faces1[static_cast<std::size_t>(b)]) {
         Eigen::Matrix<double, 5, 4> B = Eigen::Matrix<double, 5, 4>::Zero();  // F_1's basis in the complement
         double scale = 1.0;
         for (int i = 0; i < b; ++i) {
-          B.col(i).head(b + 1) = complement.transpose() * f1.basis[static_cast<std::size_t>(i)];
-          scale *= B.col(i).head(b + 1).norm();
+          const Wrench in_q = Qt * f1.basis[static_cast<std::size_t>(i)];
+          B.col(i).head(b + 1) = in_q.tail(b + 1);
+          scale *= in_q.tail(b + 1).norm();
         }
         // The complement's direction orthogonal to F_1: generalised cross product of B's columns.
-        Eigen::Matrix<double, 5, 1> y = Eigen::Matrix<double, 5, 1>::Zero();
-        for (int j = 0; j <= b; ++j) y[j] = (j % 2 == 0 ? 1.0 : -1.0) * minor_without_row(B, b, j);
-        if (!(y.head(b + 1).norm() > 1e-9 * scale)) continue;  // dependent directions: no facet
-        consider(complement * y.head(b + 1));
+        Wrench y = Wrench::Zero();
+        for (int j = 0; j <= b; ++j) y[a + j] = (j % 2 == 0 ? 1.0 : -1.0) * minor_without_row(B, b, j);
+        if (!(y.norm() > 1e-9 * scale)) continue;  // dependent directions: no facet
+        consider(Qt.transpose() * y);
       }
     }
   }
