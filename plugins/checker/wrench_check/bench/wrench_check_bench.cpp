@@ -107,19 +107,16 @@ TwoContacts two_contacts() {
 
 void BM_LinfEpsilonFacePairs(benchmark::State& state) {
   const TwoContacts t = two_contacts();
-  double epsilon = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(epsilon = epsilon_linf_two_contacts(t.scaled, t.contact_of, t.model));
-  state.counters["epsilon"] = epsilon;
+  for (auto _ : state) benchmark::DoNotOptimize(epsilon_linf_two_contacts(t.scaled, t.contact_of, t.model));
+  state.counters["epsilon"] = epsilon_linf_two_contacts(t.scaled, t.contact_of, t.model);
 }
 BENCHMARK(BM_LinfEpsilonFacePairs)->Unit(benchmark::kMicrosecond);
 
 void BM_LinfEpsilonMinkowskiHull(benchmark::State& state) {
   const TwoContacts t = two_contacts();
-  double epsilon = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(epsilon = hull_quality(minkowski_sum_with_zero(t.scaled, t.contact_of, 2, 1000)).epsilon);
-  }
-  state.counters["epsilon"] = epsilon;
+  auto epsilon = [&t] { return hull_quality(minkowski_sum_with_zero(t.scaled, t.contact_of, 2, 1000)).epsilon; };
+  for (auto _ : state) benchmark::DoNotOptimize(epsilon());
+  state.counters["epsilon"] = epsilon();
 }
 BENCHMARK(BM_LinfEpsilonMinkowskiHull)->Unit(benchmark::kMicrosecond);
 

@@ -187,19 +187,22 @@ std::array<std::vector<Face>, 5> contact_faces(const Wrenches& W, int k) {
   return faces;
 }
 
-/// Determinant of the n x n matrix B without row `skip` (B is (n + 1) x n, n <= 4).
-double minor_without_row(const Eigen::Matrix<double, 5, 4>& B, int n, int skip) {
-  Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
-  for (int i = 0, row = 0; i <= n; ++i) {
-    if (i == skip) continue;
-    M.row(row++).head(n) = B.row(i).head(n);
-  }
-  switch (n) {
-    case 1: return M(0, 0);
-    case 2: return M.topLeftCorner<2, 2>().determinant();
-    case 3: return M.topLeftCorner<3, 3>().determinant();
-    default: return M.determinant();
-  }
+/// Orthonormal basis (rows) of the complement of a face's directions, for faces of dimension 3
+/// or 4 (a complement of 3 or 2 dimensions).
+struct Complement {
+  int dim = 0;
+  Eigen::Matrix<double, 3, 6> rows = Eigen::Matrix<double, 3, 6>::Zero();
+};
+
+Complement complement_of(const Face& f) {
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 4> A(6, f.dim);
+  for (int i = 0; i < f.dim; ++i) A.col(i) = f.basis[static_cast<std::size_t>(i)];
+  const Eigen::HouseholderQR<Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 4>> qr(A);
+  const Eigen::Matrix<double, 6, 6> Q = qr.householderQ();
+  Complement c;
+  c.dim = 6 - f.dim;
+  c.rows.topRows(c.dim) = Q.rightCols(c.dim).transpose();
+  return c;
 }
 
 }  // namespace
@@ -216,38 +219,37 @@ double epsilon_linf_two_contacts(const Wrenches& scaled, const std::vector<int>&
   // Fixed-capacity types: no heap in the loop over the ~800 face pairs.
   using ContactWrenches = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 66>;
   using Dots = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 66, 1>;
-  const ContactWrenches W0 = scaled.leftCols(per_contact), W1 = scaled.rightCols(per_contact);
-  const auto faces0 = contact_faces(W0, k), faces1 = contact_faces(W1, k);
+  const ContactWrenches W[2] = {scaled.leftCols(per_contact), scaled.rightCols(per_contact)};
+  const std::array<std::vector<Face>, 5> faces[2] = {contact_faces(W[0], k), contact_faces(W[1], k)};
   double epsilon = std::numeric_limits<double>::infinity();
   // Support of P_0 + P_1 (each contains 0) along +v and -v, per unit length of v.
   auto consider = [&](const Wrench& v) {
-    const Dots d0 = W0.transpose() * v, d1 = W1.transpose() * v;
+    const Dots d0 = W[0].transpose() * v, d1 = W[1].transpose() * v;
     const double up = std::max(0.0, d0.maxCoeff()) + std::max(0.0, d1.maxCoeff());
     const double down = std::max(0.0, -d0.minCoeff()) + std::max(0.0, -d1.minCoeff());
     epsilon = std::min(epsilon, std::min(up, down) / v.norm());
   };
-  for (int a = 1; a <= 4; ++a) {
-    const int b = 5 - a;
-    for (const Face& f0 : faces0[static_cast<std::size_t>(a)]) {
-      // Q's last 6 - a columns: an orthonormal complement of F_0's directions. The normal lies
-      // in it, orthogonal to F_1's directions.
-      Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 4> A(6, a);
-      for (int i = 0; i < a; ++i) A.col(i) = f0.basis[static_cast<std::size_t>(i)];
-      const Eigen::HouseholderQR<Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 4>> qr(A);
-      const Eigen::Matrix<double, 6, 6> Qt = Eigen::Matrix<double, 6, 6>(qr.householderQ()).transpose();
-      for (const Face& f1 : faces1[static_cast<std::size_t>(b)]) {
-        Eigen::Matrix<double, 5, 4> B = Eigen::Matrix<double, 5, 4>::Zero();  // F_1's basis in the complement
-        double scale = 1.0;
-        for (int i = 0; i < b; ++i) {
-          const Wrench in_q = Qt * f1.basis[static_cast<std::size_t>(i)];
-          B.col(i).head(b + 1) = in_q.tail(b + 1);
-          scale *= in_q.tail(b + 1).norm();
+  // Pairs (low, high) of dimensions (2, 3) and (1, 4), the high face from either contact: the
+  // normal is the direction of the high face's complement orthogonal to the low face's basis
+  // (a cross product in 3-D, a perpendicular in 2-D).
+  for (int high = 0; high < 2; ++high) {
+    const auto& low_faces = faces[1 - high];
+    for (int high_dim = 3; high_dim <= 4; ++high_dim) {
+      for (const Face& h : faces[high][static_cast<std::size_t>(high_dim)]) {
+        const Complement c = complement_of(h);
+        for (const Face& l : low_faces[static_cast<std::size_t>(5 - high_dim)]) {
+          Eigen::Vector3d y;
+          if (c.dim == 3) {
+            const Eigen::Vector3d u0 = c.rows * l.basis[0], u1 = c.rows * l.basis[1];
+            y = u0.cross(u1);
+            if (!(y.norm() > 1e-9 * u0.norm() * u1.norm())) continue;  // dependent directions: no facet
+          } else {
+            const Eigen::Vector2d u = c.rows.topRows<2>() * l.basis[0];
+            if (!(u.norm() > 0)) continue;
+            y = Eigen::Vector3d(-u.y(), u.x(), 0);
+          }
+          consider(c.rows.transpose() * y);
         }
-        // The complement's direction orthogonal to F_1: generalised cross product of B's columns.
-        Wrench y = Wrench::Zero();
-        for (int j = 0; j <= b; ++j) y[a + j] = (j % 2 == 0 ? 1.0 : -1.0) * minor_without_row(B, b, j);
-        if (!(y.norm() > 1e-9 * scale)) continue;  // dependent directions: no facet
-        consider(Qt.transpose() * y);
       }
     }
   }
