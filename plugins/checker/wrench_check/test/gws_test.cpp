@@ -141,6 +141,54 @@ TEST(Gws, EpsilonOfThreeContactsAtThirdsOfAnEquator) {
   EXPECT_NEAR(q.epsilon, epsilon_by_polar_vertices(W), 1e-9);
 }
 
+TEST(Gws, EpsilonOfThreeContactsAtThirdsOfAnEquatorMatchesItsHandDerivation) {
+  // Three frictional point contacts at p_k = R e_k on the equator of a sphere, e_k = (cos 2 pi k/3,
+  // sin 2 pi k/3, 0) (outward normals), theta_k = z x e_k; 4 cone edges (primitive_wrenches puts
+  // them along +-theta_k and +-z), torques scaled by rho = R. With f = -e_k + mu s,
+  // tau / R = e_k x f = mu e_k x s, and e_k x theta_k = z, e_k x z = -theta_k:
+  //   s = +-theta_k:  w = (-e_k +- mu theta_k ; +- mu z)
+  //   s = +-z:        w = (-e_k +- mu z      ; -+ mu theta_k).
+  // epsilon = 1 / max |u| over the polar polytope {u = (x, m) : u . w <= 1 for the 12 w} (the
+  // nearest facet of the hull is the farthest vertex of its polar). With c_k = -x . e_k,
+  // d_k = x . theta_k, beta = m_z and g_k = x_z - m . theta_k the 12 constraints read
+  //   c_k + mu |d_k + beta| <= 1,   c_k + mu |g_k| <= 1.
+  // Three unit vectors 120 degrees apart sum to 0 and sum_k (v . e_k)^2 = (3/2) |v|^2 in the
+  // plane, so sum c_k = 0, |x_xy|^2 = (2/3) sum c_k^2, d_k = (c_{k-1} - c_{k+1}) / sqrt3, the mean
+  // of g is x_z and |m_xy|^2 = (2/3) sum (g_k - x_z)^2. With p_k = 1 - c_k >= 0 (sum p_k = 3):
+  //   |u|^2 = (2/3)(sum p_k^2 - 3) + beta^2 + (2/3) sum g_k^2 - (mean g)^2,
+  //   |g_k| <= p_k / mu,   |d_k + beta| <= p_k / mu.
+  // For given p, g_k = +-p_k / mu with the signs that make |sum g_k| smallest, and beta at the
+  // end of its interval farthest from 0. The farthest vertex saturates one contact's normal
+  // constraint (p_0 = 0; a scan of the whole simplex p when deriving found no larger value): then
+  // g_0 = 0 and beta = -d_0. Put p_1 = 3/2 - t, p_2 = 3/2 + t, so beta = -d_0 = 2t / sqrt3,
+  // |u|^2 = 1 + (8/3) t^2 + (3 + (8/9) t^2) / mu^2, which grows with |t| until contact 1's torque
+  // constraint |d_1 + beta| = (3/2 + 3t) / sqrt3 <= (3/2 - t) / mu binds:
+  //   t* = (3/2)(sqrt3 - mu) / (3 mu + sqrt3)   (mu <= sqrt3; contact 2's then holds), and
+  //   epsilon = 1 / sqrt(1 + (8/3) t*^2 + (3 + (8/9) t*^2) / mu^2);
+  // mu = 0.5: t* = 0.5718, epsilon = 0.25790; mu = sqrt3: t* = 0, epsilon = 1 / sqrt2.
+  const double R = 0.04;
+  std::vector<Contact> contacts;
+  for (int k = 0; k < 3; ++k) {
+    const double a = 2 * M_PI * k / 3;
+    const Vec3 e(std::cos(a), std::sin(a), 0);
+    contacts.push_back({R * e, e, k, 0});
+  }
+  for (double mu : {0.3, 0.5, 1.0, std::sqrt(3.0)}) {
+    WrenchModel m;
+    m.model = ContactModel::point;
+    m.friction = mu;
+    m.cone_edges = 4;
+    std::vector<int> of;
+    Wrenches W = primitive_wrenches(contacts, m, &of);
+    W.bottomRows<3>() /= R;
+    const double t = 1.5 * (std::sqrt(3.0) - mu) / (3 * mu + std::sqrt(3.0));
+    const double expected = 1.0 / std::sqrt(1 + 8.0 / 3.0 * t * t + (3 + 8.0 / 9.0 * t * t) / (mu * mu));
+    const HullQuality q = hull_quality(W);
+    ASSERT_TRUE(q.force_closure) << "mu " << mu;
+    EXPECT_NEAR(q.epsilon, expected, 1e-9) << "mu " << mu;
+  }
+}
+
 // ---- Loads on a pinch: two soft contacts at +-q y_G, normals +-y_G, the load along z_G (an
 // edge direction of both cones) acting at a lever d along x_G from the contacts' midpoint.
 // Each contact needs T = a mg / 2 of friction and tau = a mg d / 2 of torsion; the inner
