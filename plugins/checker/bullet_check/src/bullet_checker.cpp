@@ -2,6 +2,7 @@
 
 #include <graspbench/rng.hpp>
 #include <graspbench/error.hpp>
+#include <graspbench/gripper_geometry.hpp>
 #include <graspbench/json_io.hpp>
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -339,10 +340,7 @@ class Sim {
   void add_gripper(const GripperModel& g, const Grasp& grasp, const Eigen::Isometry3d& T_world_base) {
     T_world_base_ = T_world_base;
     const bool parallel = g.type == GripperType::parallel_jaw;
-    // A three-finger hand in its cylindrical mode (two fingers side by side facing one) is two
-    // opposing sides: the +y side spans width_m (the pair), the -y side half of it (the single
-    // finger). A stand-in that keeps the C-shape's geometry, not a model of three fingers.
-    auto side_width = [&g](double width, int side) { return g.finger_count == 3 && side == 1 ? 0.5 * width : width; };
+    // Link sizes and open positions: graspbench/gripper_geometry.hpp (shared with wrench_check).
     const int fingers = parallel ? 2 : 2 * 2;  // parallel: 2 pads; under-actuated: 2 x (proximal, distal)
     const int links = kFirstFingerLink + fingers;
     gripper_ = std::make_unique<btMultiBody>(links, 0.0, btVector3(0, 0, 0), true, false);
@@ -379,16 +377,12 @@ class Sim {
     const double t = g.finger_thickness_m;
     if (parallel) {
       // Pads: joint position = the pad's inner face |y| in the grasp frame (half the opening).
-      const double width = g.width_m > 0 ? g.width_m : std::min(0.02, g.palm_size_m.x());
-
       const double pad_z = -g.palm_offset_m + 0.5 * g.finger_depth_m;
       const double half_max = 0.5 * g.max_opening_m;
-      const double opening = grasp.opening_width_m > 0 ? std::min(grasp.opening_width_m, g.max_opening_m)
-                                                      : g.max_opening_m;
       for (int side = 0; side < 2; ++side) {
         const int link = kFirstFingerLink + side;
         const double s = side == 0 ? 1.0 : -1.0;  // +y pad, -y pad
-        const Eigen::Vector3d pad_size(side_width(width, side), t, g.finger_depth_m);
+        const Eigen::Vector3d pad_size(finger_width_m(g, side), t, g.finger_depth_m);
         auto pad = std::make_unique<btBoxShape>(to_bt(0.5 * pad_size));
         btVector3 I;
         pad->calculateLocalInertia(btScalar(m_f), I);
@@ -402,14 +396,13 @@ class Sim {
         j.link = link;
         j.close_speed = -config_.parallel_close_speed_mps;  // the face moves towards y = 0
         j.max_impulse = g.max_grip_force_n * dt;
-        j.open_position = 0.5 * opening;
+        j.open_position = open_pad_face_m(g, grasp.opening_width_m);
         fingers_.push_back(j);
         limits_.push_back({link, 0.0005, half_max});
       }
     } else {
       // Under-actuated: proximal hinge at the palm face, |y| = r1 + t/2, distal hinge at its tip;
       // both phalanges straight along +z_G when open, closing about +-x_G towards y = 0.
-      const double width = g.width_m > 0 ? g.width_m : g.palm_size_m.x();
       const double Lp = g.proximal_length_m, Ld = g.distal_length_m;
       // Tip force F means torque F (Lp + Ld) at the proximal joint of a straight finger and F Ld
       // at the distal one; distal_torque_ratio scales the latter (the tendon's pulley ratio).
@@ -419,7 +412,7 @@ class Sim {
         const double s = side == 0 ? 1.0 : -1.0;
         const int prox = kFirstFingerLink + 2 * side, dist = prox + 1;
         const btVector3 axis(btScalar(s), 0, 0);  // +x on the +y finger closes it towards -y
-        const double w = side_width(width, side);
+        const double w = finger_width_m(g, side);
         auto p_shape = std::make_unique<btBoxShape>(btVector3(btScalar(0.5 * w), btScalar(0.5 * t), btScalar(0.5 * Lp)));
         auto d_shape = std::make_unique<btBoxShape>(btVector3(btScalar(0.5 * w), btScalar(0.5 * t), btScalar(0.5 * Ld)));
         btVector3 Ip, Id;
@@ -430,7 +423,7 @@ class Sim {
         // stop be overrun by a radian (measured); real geared fingers carry such inertia too.
         Ip.setX(Ip.x() + btScalar(config_.finger_armature_kgm2));
         Id.setX(Id.x() + btScalar(config_.finger_armature_kgm2));
-        const Eigen::Vector3d pivot_G(0, s * (0.5 * g.max_opening_m + 0.5 * t), -g.palm_offset_m);
+        const Eigen::Vector3d pivot_G = proximal_hinge_G(g, side);
         gripper_->setupRevolute(prox, btScalar(m_f), Ip, kPalmLink, same, axis, to_bt(pivot_G - palm_com_G),
                                 btVector3(0, 0, btScalar(0.5 * Lp)), true);
         gripper_->setupRevolute(dist, btScalar(m_f), Id, prox, same, axis, btVector3(0, 0, btScalar(0.5 * Lp)),

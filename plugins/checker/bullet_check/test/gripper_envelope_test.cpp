@@ -5,6 +5,7 @@
 #include "bullet_checker.hpp"
 
 #include <graspbench/gripper.hpp>
+#include <graspbench/gripper_geometry.hpp>
 
 #include <gtest/gtest.h>
 
@@ -67,6 +68,25 @@ void expect_inside(const std::vector<ColliderBox>& boxes, const Envelope& env, d
 
 GripperModel shipped(const std::string& name) {
   return load_gripper(fs::path(GRASPBENCH_SOURCE_DIR) / "configs/grippers" / (name + ".yaml"));
+}
+
+TEST(GripperEnvelope, SimulatedBoxesAreTheSharedGeometryPlusTheMargin) {
+  // wrench_check closes the boxes of graspbench/gripper_geometry.hpp kinematically; bullet_check
+  // must simulate the same ones, open (a Bullet box keeps its collision margin inside its extents).
+  for (const char* name : {"franka_hand_like", "robotiq_2f85", "robotiq_3f", "lacquey_fetch"}) {
+    const GripperModel g = shipped(name);
+    for (double opening : {0.0, 0.03}) {
+      const auto simulated = gripper_collision_boxes(CheckConfig{}, g, opening);
+      const auto shared = open_gripper_boxes_G(g, opening);
+      ASSERT_EQ(simulated.size(), shared.size()) << name;
+      for (std::size_t i = 0; i < shared.size(); ++i) {
+        EXPECT_EQ(simulated[i].name, shared[i].name) << name;
+        EXPECT_LT((simulated[i].T_base_box.translation() - shared[i].centre_G).norm(), 1e-6) << name << " " << shared[i].name;
+        EXPECT_LT(Eigen::AngleAxisd(simulated[i].T_base_box.linear()).angle(), 1e-6) << name << " " << shared[i].name;
+        EXPECT_LT((simulated[i].size_m - shared[i].size_m).norm(), 1e-6) << name << " " << shared[i].name;
+      }
+    }
+  }
 }
 
 TEST(GripperEnvelope, FrankaHandIsLongAlongTheClosingAxisWithPadsAtTheTcp) {

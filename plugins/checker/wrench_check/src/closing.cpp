@@ -392,34 +392,9 @@ std::shared_ptr<const MeshFacts> cached_mesh_facts(const Mesh& mesh) {
   return facts;
 }
 
-double open_pad_face(const GripperModel& g, const Grasp& grasp) {
-  const double opening = grasp.opening_width_m > 0 ? std::min(grasp.opening_width_m, g.max_opening_m) : g.max_opening_m;
-  return 0.5 * opening;
-}
-
-double side_width(const GripperModel& g, int side) {
-  const double width = g.type == GripperType::parallel_jaw ? (g.width_m > 0 ? g.width_m : std::min(0.02, g.palm_size_m.x()))
-                                                           : (g.width_m > 0 ? g.width_m : g.palm_size_m.x());
-  return g.finger_count == 3 && side == 1 ? 0.5 * width : width;
-}
-
 std::vector<BoxG> open_gripper_boxes(const GripperModel& g, const Grasp& grasp) {
   std::vector<BoxG> boxes;
-  boxes.push_back({Vec3(0, 0, -g.palm_offset_m - 0.5 * g.palm_size_m.z()), 0.5 * g.palm_size_m});
-  const double t = g.finger_thickness_m;
-  for (int side = 0; side < 2; ++side) {
-    const double s = side == 0 ? 1.0 : -1.0, hw = 0.5 * side_width(g, side);
-    if (g.type == GripperType::parallel_jaw) {
-      const double face = open_pad_face(g, grasp);
-      boxes.push_back({Vec3(0, s * (face + 0.5 * t), -g.palm_offset_m + 0.5 * g.finger_depth_m),
-                       Vec3(hw, 0.5 * t, 0.5 * g.finger_depth_m)});
-    } else {
-      const double y = s * (0.5 * g.max_opening_m + 0.5 * t);  // the open hand (2 r1 for a C-shape)
-      boxes.push_back({Vec3(0, y, -g.palm_offset_m + 0.5 * g.proximal_length_m), Vec3(hw, 0.5 * t, 0.5 * g.proximal_length_m)});
-      boxes.push_back({Vec3(0, y, -g.palm_offset_m + g.proximal_length_m + 0.5 * g.distal_length_m),
-                       Vec3(hw, 0.5 * t, 0.5 * g.distal_length_m)});
-    }
-  }
+  for (const GripperBox& b : open_gripper_boxes_G(g, grasp.opening_width_m)) boxes.push_back({b.centre_G, 0.5 * b.size_m});
   return boxes;
 }
 
@@ -451,16 +426,17 @@ ClosingResult close_gripper(const GripperModel& g, const Grasp& grasp, const std
   const double t = g.finger_thickness_m;
   std::vector<Hit> hits;
   Section sections[2];
-  sections[0] = slab_section(V, mesh, facts, R_G_object, 0.5 * side_width(g, 0), 1.0);
-  if (side_width(g, 1) == side_width(g, 0)) {
+  sections[0] = slab_section(V, mesh, facts, R_G_object, 0.5 * finger_width_m(g, 0), 1.0);
+  if (finger_width_m(g, 1) == finger_width_m(g, 0)) {
     sections[1] = mirrored(sections[0]);  // the same slab, seen from the -y side
   } else {
-    sections[1] = slab_section(V, mesh, facts, R_G_object, 0.5 * side_width(g, 1), -1.0);
+    sections[1] = slab_section(V, mesh, facts, R_G_object, 0.5 * finger_width_m(g, 1), -1.0);
   }
   double shift = 0;  // of the under-actuated gripper along y_G, so that both fingers touch alike
   if (g.type == GripperType::under_actuated && config.couple_fingers) {
     const double half_open = 0.5 * g.max_opening_m;  // the open hand (r1 for a C-shape gripper)
-    shift = centring_shift(sections, half_open + 0.5 * t, -g.palm_offset_m, t, g.proximal_length_m, g.distal_length_m,
+    const Vec3 hinge = proximal_hinge_G(g, 0);
+    shift = centring_shift(sections, hinge.y(), hinge.z(), t, g.proximal_length_m, g.distal_length_m,
                            config.proximal_max_angle_rad, half_open);
   }
   out.shift_m = shift;
@@ -469,7 +445,7 @@ ClosingResult close_gripper(const GripperModel& g, const Grasp& grasp, const std
     const Section& sec = sections[side];
     std::vector<double> joints;
     if (g.type == GripperType::parallel_jaw) {
-      const double face = open_pad_face(g, grasp);
+      const double face = open_pad_face_m(g, grasp.opening_width_m);
       const double z0 = -g.palm_offset_m, z1 = z0 + g.finger_depth_m;
       hits.clear();
       translating_hits(sec, face, z0, z1, face - config.min_pad_gap_m, &hits);
@@ -486,7 +462,8 @@ ClosingResult close_gripper(const GripperModel& g, const Grasp& grasp, const std
       // Proximal hinge turns the straight finger until a phalanx touches or the stop; then the
       // distal hinge turns on alone, unless the distal phalanx already touched.
       const double Lp = g.proximal_length_m, Ld = g.distal_length_m;
-      const Vec2 hinge(0.5 * g.max_opening_m + 0.5 * t + s * shift, -g.palm_offset_m);
+      const Vec3 hinge_G = proximal_hinge_G(g, side);
+      const Vec2 hinge(s * hinge_G.y() + s * shift, hinge_G.z());
       hits.clear();
       rotating_hits(sec, hinge, -0.5 * t, 0.5 * t, 0, Lp, 0.0, config.proximal_max_angle_rad, &hits);
       std::vector<Hit> distal_hits;

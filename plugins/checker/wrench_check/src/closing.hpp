@@ -9,6 +9,7 @@
 
 #include "gws.hpp"
 
+#include <graspbench/gripper_geometry.hpp>
 #include <graspbench/types.hpp>
 
 #include <memory>
@@ -59,16 +60,11 @@ struct BoxG {
   Eigen::Vector3d half = Eigen::Vector3d::Zero();
 };
 
-/// Palm and open finger boxes in G (bullet_check's model), before closing.
-/// The first box is the palm.
+/// Palm and open finger boxes in G (graspbench/gripper_geometry.hpp, bullet_check's model),
+/// before closing. The first box is the palm.
 std::vector<BoxG> open_gripper_boxes(const GripperModel& gripper, const Grasp& grasp);
 
 /// Separating-axis test of a box and a triangle (Akenine-Moeller); touching counts.
 bool box_overlaps_triangle(const BoxG& box, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);
-
-/// Half opening of the pads before closing [m] (bullet_check's rule).
-double open_pad_face(const GripperModel& gripper, const Grasp& grasp);
-/// Finger width on one side (three fingers: the single finger's side is half as wide).
-double side_width(const GripperModel& gripper, int side);
 
 }  // namespace graspbench::wrench_check
