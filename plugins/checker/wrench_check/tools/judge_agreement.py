@@ -1,38 +1,20 @@
 #!/usr/bin/env python3
-"""Cross-judge agreement: bullet_check and wrench_check on the same grasps of one experiment.
+"""Cross-judge agreement: two checkers' verdicts on the same grasps of one run.
 
-Runs the experiment twice with the same seed, once per judge (checker `top_n` best grasps of every
-trial x synthesiser), checks that both runs saw the same grasps (perception and synthesis are
-seeded, so they are bit-identical), and prints per synthesiser the agreement and the confusion
-matrix (bullet success/fail x wrench success/fail), then the disagreeing cases (experiment record
-and rank) in Markdown.
+An experiment whose `checker:` is a list (docs/experiments.md) judges the same best `top_n`
+grasps of every synthesiser with every checker, and writes each checker's checks to
+`verdicts.<label>` of the record. This script pairs the checks of two labels rank by rank and
+prints, per synthesiser, the agreement with its Wilson 95 % interval, each judge's success rate,
+the confusion matrix (A success/fail x B success/fail), the outcome pairs, and the disagreeing
+cases (experiment, scene, trial, synthesiser, rank) in Markdown.
 
-  python3 plugins/checker/wrench_check/tools/judge_agreement.py experiments/default.yaml \
-      --top-n 10 --out results/judges --graspbench build/bin/graspbench
+  nice -n 5 build/bin/graspbench run experiments/judge_agreement.yaml --out results/judges --overwrite
+  python3 plugins/checker/wrench_check/tools/judge_agreement.py results/judges/results.jsonl
 """
 import argparse
 import collections
 import json
-import os
-import re
-import subprocess
 import sys
-
-
-def run_judge(graspbench, experiment, checker, top_n, out_dir):
-    text = open(experiment).read()
-    new, n = re.subn(r"checker:\s*\{[^}]*\}", "checker: {plugin: %s, top_n: %d}" % (checker, top_n), text)
-    if n != 1:
-        sys.exit("%s: expected one `checker: {...}` line" % experiment)
-    # Next to the original, so its relative paths still resolve.
-    tmp = os.path.join(os.path.dirname(os.path.abspath(experiment)), ".judge_%s.yaml" % checker)
-    with open(tmp, "w") as f:
-        f.write(new)
-    try:
-        subprocess.run([graspbench, "run", tmp, "--out", out_dir, "--overwrite", "--quiet"], check=False)
-    finally:
-        os.remove(tmp)
-    return [json.loads(line) for line in open(os.path.join(out_dir, "results.jsonl"))]
 
 
 def wilson(k, n, z=1.96):
@@ -50,74 +32,67 @@ def pct(k, n):
     return "%.0f %% [%.0f, %.0f]" % (100.0 * k / n if n else 0.0, lo, hi)
 
 
-def checks(record):
-    return record.get("stages", {}).get("checker", {}).get("checks", [])
-
-
-def key(record):
-    return (record["scene"], record["trial"], record["synthesizer"])
+def fmt(v):
+    return "-" if v is None else "%.3g" % v
 
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("experiment")
-    ap.add_argument("--top-n", type=int, default=10)
-    ap.add_argument("--out", default="results/judges")
-    ap.add_argument("--graspbench", default="build/bin/graspbench")
-    ap.add_argument("--no-run", action="store_true", help="tabulate the results already in --out")
+    ap.add_argument("results", help="results.jsonl of a run with both checkers in its checker list")
+    ap.add_argument("--a", default="bullet_check", help="label of the first judge")
+    ap.add_argument("--b", default="wrench_check", help="label of the second judge")
     a = ap.parse_args()
-    runs = {}
-    for judge in ("bullet_check", "wrench_check"):
-        out = os.path.join(a.out, judge)
-        records = ([json.loads(line) for line in open(os.path.join(out, "results.jsonl"))] if a.no_run
-                   else run_judge(a.graspbench, a.experiment, judge, a.top_n, out))
-        runs[judge] = {key(r): r for r in records}
-    table = collections.defaultdict(lambda: collections.Counter())
+    table = collections.defaultdict(collections.Counter)
     outcomes = collections.defaultdict(collections.Counter)
     disagreements = []
-    for k, rb in sorted(runs["bullet_check"].items()):
-        rw = runs["wrench_check"].get(k)
-        if rw is None:
+    for line in open(a.results):
+        r = json.loads(line)
+        verdicts = r.get("verdicts", {})
+        if a.a not in verdicts or a.b not in verdicts:
             continue
-        gb = rb.get("stages", {}).get("grasp", {}).get("best")
-        gw = rw.get("stages", {}).get("grasp", {}).get("best")
-        if gb != gw:
-            sys.exit("the two runs chose different grasps for %s: perception is not repeatable" % (k,))
-        for cb, cw in zip(checks(rb), checks(rw)):
-            if cb.get("status") != "ok" or cw.get("status") != "ok":
+        syn = r["synthesizer"]
+        checks_b = {c["rank"]: c for c in verdicts[a.b].get("checks", [])}
+        for ca in verdicts[a.a].get("checks", []):
+            cb = checks_b.get(ca["rank"])
+            if cb is None or ca.get("status") != "ok" or cb.get("status") != "ok":
                 continue
-            b = cb["outcome"] == "success"
-            w = cw["outcome"] == "success"
-            table[k[2]][(b, w)] += 1
-            outcomes[k[2]][(cb["outcome"], cw["outcome"])] += 1
-            if b != w:
-                disagreements.append((k, cb["rank"], cb["outcome"], cw["outcome"], cw.get("diagnostics", {}).get("values", {})))
-    print("| synthesiser | grasps | agreement [Wilson 95 %] | bullet success | wrench success "
-          "| both success | bullet only | wrench only | both fail |")
+            sa, sb = ca["outcome"] == "success", cb["outcome"] == "success"
+            table[syn][(sa, sb)] += 1
+            outcomes[syn][(ca["outcome"], cb["outcome"])] += 1
+            if sa != sb:
+                disagreements.append((r["experiment"], r["scene"], r["trial"], syn, ca, cb))
+    if not table:
+        sys.exit("%s: no record has verdicts of both '%s' and '%s'" % (a.results, a.a, a.b))
+    A, B = a.a, a.b
+    print("| synthesiser | grasps | agreement [Wilson 95 %%] | %s success | %s success "
+          "| both success | %s only | %s only | both fail |" % (A, B, A, B))
     print("|---|---|---|---|---|---|---|---|---|")
+    total = collections.Counter()
     for syn, c in sorted(table.items()):
+        total.update(c)
+    for syn, c in sorted(table.items()) + [("all", total)]:
         n = sum(c.values())
         agree = c[(True, True)] + c[(False, False)]
-        bullet = c[(True, True)] + c[(True, False)]
-        wrench = c[(True, True)] + c[(False, True)]
         print("| %s | %d | %s | %s | %s | %d | %d | %d | %d |" % (
-            syn, n, pct(agree, n), pct(bullet, n), pct(wrench, n), c[(True, True)], c[(True, False)],
+            syn, n, pct(agree, n), pct(c[(True, True)] + c[(True, False)], n),
+            pct(c[(True, True)] + c[(False, True)], n), c[(True, True)], c[(True, False)],
             c[(False, True)], c[(False, False)]))
     print()
-    print("| synthesiser | bullet outcome | wrench outcome | grasps |")
+    print("| synthesiser | %s outcome | %s outcome | grasps |" % (A, B))
     print("|---|---|---|---|")
     for syn, c in sorted(outcomes.items()):
-        for (ob, ow), n in sorted(c.items()):
-            print("| %s | %s | %s | %d |" % (syn, ob, ow, n))
+        for (oa, ob), n in sorted(c.items()):
+            print("| %s | %s | %s | %d |" % (syn, oa, ob, n))
     print()
-    print("| experiment record (scene, trial, synthesiser) | rank | bullet | wrench | epsilon_l1 | min_load_margin_n |")
-    print("|---|---|---|---|---|---|")
-    for (scene, trial, syn), rank, ob, ow, v in disagreements:
-        eps = v.get("epsilon_l1")
-        margin = v.get("min_load_margin_n")
-        print("| %s, %d, %s | %d | %s | %s | %s | %s |" % (
-            scene, trial, syn, rank, ob, ow, "-" if eps is None else "%.3g" % eps,
-            "-" if margin is None else "%.3g" % margin))
+    print("| experiment | scene | trial | synthesiser | rank | %s | %s | slip_m | contacts (%s) "
+          "| epsilon_l1 | epsilon_linf | min_load_margin_n |" % (A, B, B))
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for exp, scene, trial, syn, ca, cb in disagreements:
+        v = cb.get("diagnostics", {}).get("values", {})
+        print("| %s | %s | %d | %s | %d | %s | %s | %s | %s | %s | %s | %s |" % (
+            exp, scene, trial, syn, ca["rank"], ca["outcome"], cb["outcome"], fmt(ca.get("slip_m")),
+            cb.get("contact_count", "-"), fmt(v.get("epsilon_l1")), fmt(v.get("epsilon_linf")),
+            fmt(v.get("min_load_margin_n"))))
 
 
 if __name__ == "__main__":
