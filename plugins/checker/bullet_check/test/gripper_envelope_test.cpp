@@ -70,7 +70,7 @@ GripperModel shipped(const std::string& name) {
   return load_gripper(fs::path(GRASPBENCH_SOURCE_DIR) / "configs/grippers" / (name + ".yaml"));
 }
 
-TEST(GripperEnvelope, SimulatedBoxesAreTheSharedGeometryPlusTheMargin) {
+TEST(GripperEnvelope, SimulatedBoxesAreTheSharedGeometry) {
   // wrench_check closes the boxes of graspbench/gripper_geometry.hpp kinematically; bullet_check
   // must simulate the same ones, open (a Bullet box keeps its collision margin inside its extents).
   for (const char* name : {"franka_hand_like", "robotiq_2f85", "robotiq_3f", "lacquey_fetch"}) {
