@@ -16,11 +16,14 @@ target_include_directories(graspbench PUBLIC
 target_link_libraries(graspbench
   PUBLIC Eigen3::Eigen yaml-cpp Boost::filesystem Threads::Threads nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
   PRIVATE PNG::PNG PkgConfig::CAIRO
-  PRIVATE Qhull::qhull_r assimp::assimp)
+  PRIVATE Qhull::qhull_r)
 target_include_directories(graspbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_include_directories(graspbench SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})
+target_include_directories(graspbench SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR}
+  $<TARGET_PROPERTY:assimp::assimp,INTERFACE_INCLUDE_DIRECTORIES>)
 target_compile_options(graspbench PRIVATE ${GRASPBENCH_WARNINGS})
+# assimp is opened on the first mesh (world/mesh.cpp), not linked: it would load at every start.
 target_compile_definitions(graspbench PRIVATE
+  GRASPBENCH_ASSIMP_SONAME="$<TARGET_SONAME_FILE_NAME:assimp::assimp>"
   GRASPBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GRASPBENCH_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/graspbench/plugins"
   GRASPBENCH_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/graspbench")

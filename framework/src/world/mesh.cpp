@@ -1,13 +1,15 @@
-// Mesh loading through assimp, mesh checks, and object metadata (docs/objects.md).
+// Mesh loading through assimp (loaded on first use), mesh checks, and object metadata (docs/objects.md).
 #include <graspbench/config.hpp>
 #include <graspbench/error.hpp>
 #include <graspbench/mesh.hpp>
 #include <graspbench/safe_io.hpp>
 
-#include <assimp/Importer.hpp>
+#include <assimp/cimport.h>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <cmath>
@@ -70,6 +72,77 @@ void collect_node(const aiScene* scene, const aiNode* node, const aiMatrix4x4& p
   }
 }
 
+/// assimp's C API, loaded on the first mesh: linked, its 10 MB library (and draco's) were loaded
+/// and relocated by every graspbench process, `grasp` on a cloud included (docs/benchmarks.md,
+/// start-up). GRASPBENCH_ASSIMP_SONAME is the library CMake found.
+struct Assimp {
+  decltype(&aiCreatePropertyStore) create_store = nullptr;
+  decltype(&aiSetImportPropertyInteger) set_integer = nullptr;
+  decltype(&aiImportFileExWithProperties) import = nullptr;
+  decltype(&aiReleaseImport) release = nullptr;
+  decltype(&aiReleasePropertyStore) release_store = nullptr;
+  decltype(&aiGetErrorString) error = nullptr;
+  std::string load_error;  ///< why it could not be loaded; empty when it was
+};
+
+template <typename F>
+void bind(void* lib, const char* name, F* f, std::string* error) {
+  *f = reinterpret_cast<F>(::dlsym(lib, name));
+  if (*f == nullptr && error->empty()) *error = std::string("no symbol ") + name;
+}
+
+const Assimp& assimp() {
+  static const Assimp api = [] {
+    Assimp a;
+    void* lib = ::dlopen(GRASPBENCH_ASSIMP_SONAME, RTLD_NOW | RTLD_LOCAL);  // kept loaded: scenes live on
+    if (lib == nullptr) {
+      a.load_error = ::dlerror();
+      return a;
+    }
+    bind(lib, "aiCreatePropertyStore", &a.create_store, &a.load_error);
+    bind(lib, "aiSetImportPropertyInteger", &a.set_integer, &a.load_error);
+    bind(lib, "aiImportFileExWithProperties", &a.import, &a.load_error);
+    bind(lib, "aiReleaseImport", &a.release, &a.load_error);
+    bind(lib, "aiReleasePropertyStore", &a.release_store, &a.load_error);
+    bind(lib, "aiGetErrorString", &a.error, &a.load_error);
+    return a;
+  }();
+  return api;
+}
+
+/// One import through the C API; its error text is a global of assimp's, hence the lock.
+struct Import {
+  explicit Import(const fs::path& file) : lock(mutex()) {
+    const Assimp& a = assimp();
+    if (!a.load_error.empty()) {
+      throw Error("mesh '" + file.string() + "': cannot load the mesh library " GRASPBENCH_ASSIMP_SONAME ": " + a.load_error);
+    }
+    aiPropertyStore* store = a.create_store();
+    // Robotics meshes are z-up (ROS, URDF): keep a COLLADA file's axes instead of letting assimp
+    // rotate Z_UP files to y-up (RViz does the same). Its <unit meter="..."> is still applied.
+    a.set_integer(store, AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, 1);
+    // Triangulate polygons; join identical vertices so edge checks see shared vertices (STL stores
+    // every triangle separately). No pre-transform: it merges meshes by material and loses groups.
+    scene = a.import(file.c_str(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType,
+                     nullptr, store);
+    a.release_store(store);
+    if (scene == nullptr || scene->mRootNode == nullptr) {
+      const std::string why = a.error();
+      if (scene != nullptr) a.release(scene);
+      throw Error("mesh '" + file.string() + "': assimp cannot read it: " + why);
+    }
+  }
+  ~Import() { assimp().release(scene); }
+  Import(const Import&) = delete;
+  Import& operator=(const Import&) = delete;
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock;
+  const aiScene* scene = nullptr;
+};
+
 /// The largest mesh file read (1 GiB; scanned objects are a few MB).
 constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t(1) << 30;
 
@@ -82,17 +155,8 @@ NamedMesh load_named_mesh(const fs::path& file, double scale_to_m) {
   } catch (const Error& e) {
     throw Error("mesh '" + file.string() + "': " + std::string(e.what()).substr(file.string().size() + 2));
   }
-  Assimp::Importer importer;
-  // Robotics meshes are z-up (ROS, URDF): keep a COLLADA file's axes instead of letting assimp
-  // rotate Z_UP files to y-up (RViz does the same). Its <unit meter="..."> is still applied.
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  // Triangulate polygons; join identical vertices so edge checks see shared vertices (STL stores
-  // every triangle separately). No pre-transform: it merges meshes by material and loses groups.
-  const aiScene* scene = importer.ReadFile(
-      file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
-  if (scene == nullptr || scene->mRootNode == nullptr) {
-    throw Error("mesh '" + file.string() + "': assimp cannot read it: " + importer.GetErrorString());
-  }
+  const Import import(file);
+  const aiScene* scene = import.scene;
   NamedMesh out;
   std::map<std::string, int> group_index;
   collect_node(scene, scene->mRootNode, aiMatrix4x4(), scale_to_m, &out, &group_index);
