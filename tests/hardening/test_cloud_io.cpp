@@ -283,9 +283,10 @@ TEST(CloudCodec, WrittenCloudsReadBackBitForBit) {
   EXPECT_EQ(text.size(), text.find("DATA binary\n") + 12 + 6 * 12);
 }
 
-TEST(CloudCodec, TheHostLoadsNoVtkAndNoPclIo) {
+TEST(CloudCodec, TheHostLoadsNoVtkNoPclIoAndNoAssimpToGraspACloud) {
   // Issue 10 item 14: PCL's I/O library pulled VTK into every graspbench process (~70 ms of
-  // loading). The executable's start path, `grasp` with its plugin included, loads neither.
+  // loading), and assimp was linked though only meshes need it. The executable's start path,
+  // `grasp` with its plugin included, loads none of them.
   test::TempDir dir;
   PointCloud c;
   for (int i = 0; i < 400; ++i) {
@@ -299,6 +300,7 @@ TEST(CloudCodec, TheHostLoadsNoVtkAndNoPclIo) {
   ASSERT_NE(out.find("libgraspbench.so"), std::string::npos) << "LD_DEBUG gave no library list:\n" << out.substr(0, 2000);
   EXPECT_EQ(out.find("libvtk"), std::string::npos) << "VTK is loaded at start-up";
   EXPECT_EQ(out.find("libpcl_io"), std::string::npos) << "PCL's I/O is loaded at start-up";
+  EXPECT_EQ(out.find("libassimp"), std::string::npos) << "assimp is loaded without a mesh to read";
 }
 
 }  // namespace
