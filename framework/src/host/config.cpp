@@ -12,6 +12,26 @@ namespace graspbench {
 
 namespace fs = std::filesystem;
 
+namespace {
+/// Every mapping key must be a scalar: readers take keys as names, and yaml-cpp throws its own
+/// bad-conversion exception (naming no file) for a list or mapping used as a key (fuzz finding,
+/// tests/fuzz/regressions/gripper). Checked once here, for every file read through this function.
+/// `visits` bounds the walk: aliases of aliases can make a small file a tree of billions of nodes.
+void check_keys(const fs::path& file, const YAML::Node& node, std::size_t* visits) {
+  if (++*visits > 1000000) throw ConfigError(file, 0, "", "", "holds more than 10^6 values (aliases expanded)");
+  if (node.IsMap()) {
+    for (const auto& entry : node) {
+      if (!entry.first.IsScalar() && !entry.first.IsNull()) {
+        throw ConfigError(file, yaml_line(entry.first), "", "", "a key must be a plain name, not a list or mapping");
+      }
+      check_keys(file, entry.second, visits);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) check_keys(file, item, visits);
+  }
+}
+}  // namespace
+
 YAML::Node load_yaml_file(const fs::path& file) {
   std::error_code ec;
   if (!fs::exists(file, ec)) throw ConfigError(file, 0, "", "", "file not found");
@@ -21,6 +41,8 @@ YAML::Node load_yaml_file(const fs::path& file) {
   try {
     YAML::Node root = YAML::Load(in);
     if (!root.IsDefined() || root.IsNull()) throw ConfigError(file, 0, "", "", "is empty");
+    std::size_t visits = 0;
+    check_keys(file, root, &visits);
     return root;
   } catch (const YAML::ParserException& e) {
     throw ConfigError(file, e.mark.line + 1, "", "", "malformed YAML: " + e.msg);
