@@ -5,6 +5,7 @@
 #include <graspbench/cloud_io.hpp>
 #include <graspbench/error.hpp>
 #include <graspbench/grasp_io.hpp>
+#include <graspbench/gripper.hpp>
 #include <graspbench/mesh.hpp>
 
 #include <gtest/gtest.h>
@@ -92,6 +93,42 @@ TEST(HardenedInputs, HeaderAnnouncingMorePointsThanTheBodyHolds) {
   const auto narrow = dir.write("narrow.pcd", "FIELDS x y z\nSIZE 1 1 1\nTYPE U U U\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
                                               "POINTS 2\nDATA binary\n" + std::string(6, '\0'));
   EXPECT_NE(message_of([&] { read_cloud(narrow); }).find("must be one float"), std::string::npos);
+}
+
+TEST(HardenedInputs, AListOrMappingAsAKeyIsAnErrorNamingFileAndLine) {
+  // Fuzz finding (tests/fuzz/regressions/gripper): yaml-cpp's own bad-conversion exception
+  // escaped from the unknown-key check, naming no file.
+  test::TempDir dir;
+  const auto list_key = dir.write("g.yaml", "name: g\nmount: {xyz: [0, 0, 0.18], [0, 0, 1], rpy: [0, 0, 0]}\n");
+  const std::string why = message_of([&] { load_gripper(list_key); });
+  EXPECT_NE(why.find("g.yaml:2"), std::string::npos) << why;
+  EXPECT_NE(why.find("a key must be a plain name"), std::string::npos) << why;
+  const auto map_key = dir.write("o.yaml", "name: o\n? {a: 1}\n: 2\n");
+  EXPECT_NE(message_of([&] { load_object(map_key); }).find("o.yaml:2"), std::string::npos);
+  // Aliases of aliases: 9 levels of 10 make 10^9 values out of a few hundred bytes.
+  std::string bomb = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 10; ++i) {
+    const std::string p = "*a" + std::to_string(i - 1);
+    bomb += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [" + p;
+    for (int k = 1; k < 10; ++k) bomb += ", " + p;
+    bomb += "]\n";
+  }
+  EXPECT_NE(message_of([&] { load_object(dir.write("bomb.yaml", bomb)); }).find("more than 10^6 values"), std::string::npos);
+}
+
+TEST(HardenedInputs, AMeshThatMakesAssimpAbortIsAnErrorNotADeadHost) {
+  // Fuzz finding (tests/fuzz/regressions/mesh): this 40-byte OFF trips an assertion in assimp's
+  // triangulation, which aborts the process. Meshes are read in a child process now.
+  test::TempDir dir;
+  const auto off = dir.write("tri.off", "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 5 1\n3 03");
+  const std::string why = message_of([&] { load_mesh(off); });
+  EXPECT_NE(why.find("tri.off"), std::string::npos) << why;
+  EXPECT_NE(why.find("assimp crashed reading it (signal 6"), std::string::npos) << why;
+  // The same reader still reads a good mesh, groups included, after the failure.
+  const auto tet = dir.write("tet.obj", "o body\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
+  const Mesh mesh = load_mesh(tet);
+  EXPECT_EQ(mesh.vertices_m.size(), 4u);
+  EXPECT_EQ(mesh.triangles.size(), 4u);
 }
 
 /// A closed tetrahedron in one OBJ group `o body` (1 m edges).

@@ -10,10 +10,18 @@
 #include <assimp/scene.h>
 
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -110,9 +118,9 @@ const Assimp& assimp() {
   return api;
 }
 
-/// One import through the C API; its error text is a global of assimp's, hence the lock.
+/// One import through the C API (in the child process of import_isolated).
 struct Import {
-  explicit Import(const fs::path& file) : lock(mutex()) {
+  explicit Import(const fs::path& file) {
     const Assimp& a = assimp();
     if (!a.load_error.empty()) {
       throw Error("mesh '" + file.string() + "': cannot load the mesh library " GRASPBENCH_ASSIMP_SONAME ": " + a.load_error);
@@ -135,13 +143,166 @@ struct Import {
   ~Import() { assimp().release(scene); }
   Import(const Import&) = delete;
   Import& operator=(const Import&) = delete;
-  static std::mutex& mutex() {
-    static std::mutex m;
-    return m;
-  }
-  std::lock_guard<std::mutex> lock;
   const aiScene* scene = nullptr;
 };
+
+NamedMesh import_here(const fs::path& file, double scale_to_m) {
+  const Import import(file);
+  NamedMesh out;
+  std::map<std::string, int> group_index;
+  collect_node(import.scene, import.scene->mRootNode, aiMatrix4x4(), scale_to_m, &out, &group_index);
+  return out;
+}
+
+// ---- The child process: assimp asserts (abort), faults and loops on malformed files (fuzz
+// finding, tests/fuzz/regressions/mesh), so it reads each file in a forked child that sends the
+// mesh back through a pipe. A crash or a hang is then an Error naming the file.
+
+/// The longest a mesh import may take (scanned meshes of millions of triangles take seconds).
+constexpr int kMeshImportTimeoutS = 120;
+
+template <typename T>
+void put(std::string* out, const T* data, std::size_t count) {
+  const std::uint64_t n = count;
+  out->append(reinterpret_cast<const char*>(&n), sizeof n);
+  out->append(reinterpret_cast<const char*>(data), count * sizeof(T));
+}
+
+std::string encode(const NamedMesh& m) {
+  std::string out;
+  put(&out, m.mesh.vertices_m.data(), m.mesh.vertices_m.size());
+  put(&out, m.mesh.triangles.data(), m.mesh.triangles.size());
+  put(&out, m.triangle_group.data(), m.triangle_group.size());
+  for (const auto& name : m.group_names) put(&out, name.data(), name.size());
+  return out;
+}
+
+/// Reads what encode wrote; false when `bytes` ends early (the child was cut off).
+class Decoder {
+ public:
+  explicit Decoder(const std::string& bytes) : bytes_(bytes) {}
+  template <typename T, typename V>
+  bool get(V* out) {
+    std::uint64_t n = 0;
+    if (bytes_.size() - pos_ < sizeof n) return false;
+    std::memcpy(&n, bytes_.data() + pos_, sizeof n);
+    pos_ += sizeof n;
+    if (n > (bytes_.size() - pos_) / sizeof(T)) return false;
+    out->resize(n);
+    if (n > 0) std::memcpy(static_cast<void*>(out->data()), bytes_.data() + pos_, n * sizeof(T));
+    pos_ += n * sizeof(T);
+    return true;
+  }
+  bool done() const { return pos_ == bytes_.size(); }
+
+ private:
+  const std::string& bytes_;
+  std::size_t pos_ = 0;
+};
+
+bool decode(const std::string& bytes, NamedMesh* m) {
+  Decoder d(bytes);
+  if (!d.get<Eigen::Vector3d>(&m->mesh.vertices_m) || !d.get<Eigen::Vector3i>(&m->mesh.triangles) ||
+      !d.get<int>(&m->triangle_group)) {
+    return false;
+  }
+  while (!d.done()) {
+    std::string name;
+    if (!d.get<char>(&name)) return false;
+    m->group_names.push_back(name);
+  }
+  const int groups = static_cast<int>(m->group_names.size());
+  for (const auto& t : m->mesh.triangles)
+    for (int k = 0; k < 3; ++k)
+      if (t[k] < 0 || std::size_t(t[k]) >= m->mesh.vertices_m.size()) return false;
+  for (int g : m->triangle_group)
+    if (g < 0 || g >= groups) return false;
+  return m->triangle_group.size() == m->mesh.triangles.size();
+}
+
+[[noreturn]] void child_main(int fd, const fs::path& file, double scale_to_m) {
+  std::string message;
+  char status = 0;
+  try {
+    message = encode(import_here(file, scale_to_m));
+  } catch (const std::exception& e) {
+    status = 1;
+    message = e.what();
+  } catch (...) {
+    status = 1;
+    message = "mesh '" + file.string() + "': unknown error in the mesh reader";
+  }
+  message.insert(message.begin(), status);
+  for (std::size_t done = 0; done < message.size();) {
+    const ssize_t n = ::write(fd, message.data() + done, message.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) ::_exit(3);
+    done += std::size_t(n);
+  }
+  ::_exit(0);  // no atexit handlers, no flush of the parent's stdio buffers
+}
+
+/// All the child writes, or false after kMeshImportTimeoutS.
+bool read_child(int fd, std::string* out) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kMeshImportTimeoutS);
+  char buffer[1 << 16];
+  while (true) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return false;
+    pollfd p{fd, POLLIN, 0};
+    const int ready = ::poll(&p, 1, static_cast<int>(left.count()));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready == 0) return false;
+    if (ready < 0) return true;  // the status and the bytes so far tell what happened
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return true;
+    out->append(buffer, std::size_t(n));
+  }
+}
+
+int wait_child(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return status;
+}
+
+NamedMesh import_isolated(const fs::path& file, double scale_to_m) {
+  (void)assimp();  // loaded here: a child must not start a one-time initialisation another thread may hold
+  const std::string where = "mesh '" + file.string() + "': ";
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) throw Error(where + "cannot create a pipe for the mesh reader: " + std::strerror(errno));
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    const int e = errno;
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw Error(where + "cannot start the mesh reader: " + std::strerror(e));
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    child_main(fds[1], file, scale_to_m);
+  }
+  ::close(fds[1]);
+  std::string bytes;
+  const bool finished = read_child(fds[0], &bytes);
+  ::close(fds[0]);
+  if (!finished) ::kill(pid, SIGKILL);
+  const int status = wait_child(pid);
+  if (!finished) throw Error(where + "assimp did not finish reading it in " + std::to_string(kMeshImportTimeoutS) + " s");
+  if (WIFSIGNALED(status)) {
+    throw Error(where + "assimp crashed reading it (signal " + std::to_string(WTERMSIG(status)) + ", " +
+                ::strsignal(WTERMSIG(status)) + "): corrupt or unsupported file");
+  }
+  if (bytes.empty() || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw Error(where + "the mesh reader ended without a result (exit " + std::to_string(WEXITSTATUS(status)) + ")");
+  }
+  if (bytes[0] != 0) throw Error(bytes.substr(1));
+  NamedMesh out;
+  if (!decode(bytes.substr(1), &out)) throw Error(where + "the mesh reader's result is incomplete");
+  return out;
+}
 
 /// The largest mesh file read (1 GiB; scanned objects are a few MB).
 constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t(1) << 30;
@@ -155,11 +316,7 @@ NamedMesh load_named_mesh(const fs::path& file, double scale_to_m) {
   } catch (const Error& e) {
     throw Error("mesh '" + file.string() + "': " + std::string(e.what()).substr(file.string().size() + 2));
   }
-  const Import import(file);
-  const aiScene* scene = import.scene;
-  NamedMesh out;
-  std::map<std::string, int> group_index;
-  collect_node(scene, scene->mRootNode, aiMatrix4x4(), scale_to_m, &out, &group_index);
+  NamedMesh out = import_isolated(file, scale_to_m);
   if (out.mesh.triangles.empty()) throw Error("mesh '" + file.string() + "': holds no triangles");
   for (const auto& v : out.mesh.vertices_m) {
     if (!v.allFinite()) throw Error("mesh '" + file.string() + "': has a non-finite vertex coordinate");
