@@ -221,6 +221,9 @@ bool decode(const std::string& bytes, NamedMesh* m) {
 }
 
 [[noreturn]] void child_main(int fd, const fs::path& file, double scale_to_m) {
+  // A fault in assimp must end this child by its signal, not run a handler inherited from the
+  // parent (a sanitizer's or a fuzzer's, which would report the child's crash as its own).
+  for (int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL}) ::signal(sig, SIG_DFL);
   std::string message;
   char status = 0;
   try {
