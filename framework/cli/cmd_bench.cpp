@@ -77,7 +77,7 @@ int bench_planners(const std::vector<std::string>& argv_in) {
   const Args args(argv, {"--runs", "--planners", "--out"}, {"--no-isolation", "--no-plots", "--quiet"});
   if (args.positional().size() != 1) throw UsageError("expected one planner benchmark file");
   const Registry registry;
-  const PlannerBenchmarkProblem problem = load_planner_benchmark(args.positional()[0], registry);
+  const PlannerBenchmarkProblem problem = load_planner_benchmark(input_path(args.positional()[0]), registry);
   PlannerBenchmarkOptions options;
   if (args.has("--runs")) {
     const long long runs = args.integer("--runs", 30);

@@ -230,7 +230,7 @@ std::string fmt(const char* format, double a, double b = 0, double c = 0) {
 int calibrate(const std::vector<std::string>& argv) {
   const Args args(argv, {"--suite", "--checker", "--params", "--gripper", "--every", "--case", "--out"}, {"--no-noise", "--quiet"});
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
-  const fs::path suite_path = args.has("--suite") ? fs::path(args.value("--suite"))
+  const fs::path suite_path = args.has("--suite") ? args.input_path("--suite")
                                                   : resolve_data_path("configs/calibration/suite.yaml", fs::current_path());
   const Suite suite = read_suite(suite_path);
   const long long every = args.integer("--every", 1);
@@ -246,7 +246,7 @@ int calibrate(const std::vector<std::string>& argv) {
   }
   ParamSet params = default_params(info.descriptor.params);
   if (args.has("--params")) {
-    const fs::path pf = args.value("--params");
+    const fs::path pf = args.input_path("--params");
     params = read_params(info.descriptor.params, ConfigMap(load_yaml_file(pf), pf, "params"));
   } else if (suite.params && suite.params.IsMap() && suite.params.size() > 0) {
     params = read_params(info.descriptor.params, ConfigMap(suite.params, suite.file, "params"));

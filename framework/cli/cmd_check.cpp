@@ -7,6 +7,7 @@
 #include <graspbench/grasp_checker.hpp>
 #include <graspbench/grasp_io.hpp>
 #include <graspbench/gripper.hpp>
+#include <graspbench/pipeline.hpp>
 #include <graspbench/registry.hpp>
 #include <graspbench/rng.hpp>
 #include <graspbench/safe_io.hpp>
@@ -31,17 +32,19 @@ const char* const kCheckUsage =
     "usage: graspbench check --scene SCENE.yaml --grasps grasps.json [--gripper FILE] [--out verdicts.json]\n"
     "                        [--seed S] [--trial T] [--top N] [--checker NAME] [--params PARAMS.yaml]\n"
     "                        [--object FILE] [--object-index I] [--grasp-frame auto|world|camera]\n"
-    "                        [--camera I] [--trace PREFIX]\n\n"
+    "                        [--camera I] [--trace PREFIX] [--label L]\n\n"
     "Runs a physics grasp check (approach, close, lift, shake, hold) on the best N grasps of a\n"
     "grasps.json and prints one verdict per grasp: success, slipped, dropped, approach_collision or\n"
     "no_contact, with the slip and the finger contacts (docs/physics_check.md).\n\n"
     "  --scene FILE     the scene the grasps were computed in; sampled like trial T of an experiment\n"
-    "                   with seed S (Rng make_rng(S, T, \"scene@<scene name>\")), so use the seed and\n"
+    "                   with seed S and the experiment's scene label (the file stem, plus /<object>\n"
+    "                   with --object; --label L when the experiment sets one), so use the seed and\n"
     "                   trial that produced the grasps\n"
     "  --grasps FILE    grasps.json written by `graspbench grasp` (docs/grasps_json.md)\n"
     "  --gripper FILE   gripper file; default: the gripper_file recorded in grasps.json\n"
     "  --out FILE       write the verdicts as JSON\n"
-    "  --seed S         experiment seed (default 0); check i draws from make_rng(S, T, \"check#i\")\n"
+    "  --seed S         experiment seed (default 0); check of rank i draws from the run's stream\n"
+    "                   for that rank (docs/architecture.md), so a run's verdicts are reproduced\n"
     "  --trial T        trial index for the scene sample and the check streams (default 0)\n"
     "  --top N          check the N best grasps (default 1; 0 = all)\n"
     "  --checker NAME   grasp_checker plugin (default bullet_check)\n"
@@ -53,7 +56,8 @@ const char* const kCheckUsage =
     "                   scene camera --camera I (default 0), as `graspbench grasp` writes for a\n"
     "                   camera-frame cloud (`scene render --object-out`). auto (default): camera\n"
     "                   when the file's T_world_camera is the identity (a camera-frame cloud), else world\n"
-    "  --trace PREFIX   write each check's replayable trajectory to PREFIX<i>.jsonl\n\n"
+    "  --trace PREFIX   write each check's replayable trajectory to PREFIX<i>.jsonl\n"
+    "  --label L        the experiment's scene label, when its entry sets `label:`\n\n"
     "Exit 0 when every check ran (whatever the outcomes), 1 when a check could not run, 2 on a\n"
     "usage or configuration error.";
 
@@ -67,7 +71,7 @@ fs::path resolve_gripper(const GraspFile& grasps, const fs::path& grasps_file) {
 int check(const std::vector<std::string>& argv) {
   const Args args(argv,
                   {"--scene", "--grasps", "--gripper", "--out", "--seed", "--trial", "--top", "--checker",
-                   "--params", "--object", "--object-index", "--grasp-frame", "--camera", "--trace"},
+                   "--params", "--object", "--object-index", "--grasp-frame", "--camera", "--trace", "--label"},
                   {});
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   if (!args.has("--scene")) throw UsageError("--scene SCENE.yaml is required");
@@ -78,16 +82,19 @@ int check(const std::vector<std::string>& argv) {
   if (top < 0) throw UsageError("--top must be >= 0 (0 = all)");
   const std::string checker_name = args.value("--checker", "bullet_check");
 
-  const fs::path scene_path = args.value("--scene");
-  const fs::path grasps_path = args.value("--grasps");
+  const fs::path scene_path = args.input_path("--scene");
+  const fs::path grasps_path = args.input_path("--grasps");
   std::optional<fs::path> object_file;
-  if (args.has("--object")) object_file = fs::path(args.value("--object"));
+  if (args.has("--object")) object_file = args.input_path("--object");
   const SceneFile scene_file(scene_path, object_file);
-  Rng scene_rng = make_rng(static_cast<std::uint64_t>(seed), static_cast<std::uint64_t>(trial),
-                           "scene@" + scene_file.name());
+  TrialId id;
+  id.seed = static_cast<std::uint64_t>(seed);
+  id.trial = static_cast<int>(trial);
+  id.scene_label = args.has("--label") ? args.value("--label") : default_scene_label(scene_path, object_file);
+  Rng scene_rng = stage_rng(id, "scene", "");
   const Scene scene = scene_file.sample(scene_rng);
   const GraspFile grasps = read_grasp_file(grasps_path);
-  const fs::path gripper_path = args.has("--gripper") ? fs::path(args.value("--gripper"))
+  const fs::path gripper_path = args.has("--gripper") ? args.input_path("--gripper")
                                                       : resolve_gripper(grasps, grasps_path);
   const GripperModel gripper = load_gripper(gripper_path);
   const int object_index = static_cast<int>(args.integer("--object-index", scene.target_object));
@@ -116,10 +123,10 @@ int check(const std::vector<std::string>& argv) {
   }
   ParamSet params = default_params(info.descriptor.params);
   if (args.has("--params")) {
-    const fs::path params_file = args.value("--params");
+    const fs::path params_file = args.input_path("--params");
     params = read_params(info.descriptor.params, ConfigMap(load_yaml_file(params_file), params_file, "params"));
   }
-  const auto checker = registry.create<GraspChecker>(checker_name, params);
+  const Stage<GraspChecker> checker = make_stage<GraspChecker>(registry, checker_name, params);
 
   const std::size_t available = grasps_world.size();
   const std::size_t n = top == 0 ? available : std::min<std::size_t>(available, static_cast<std::size_t>(top));
@@ -138,16 +145,9 @@ int check(const std::vector<std::string>& argv) {
   std::map<std::string, int> tally;
   for (std::size_t i = 0; i < n; ++i) {
     const Grasp& grasp = grasps_world[i];
-    CheckRequest request;
-    request.scene = &scene;
-    request.object_index = object_index;
-    request.grasp = &grasp;
-    request.gripper = &gripper;
-    if (args.has("--trace")) request.trace_file = args.value("--trace") + std::to_string(i) + ".jsonl";
-    Rng rng = make_rng(static_cast<std::uint64_t>(seed), static_cast<std::uint64_t>(trial),
-                       "check#" + std::to_string(i));
+    const fs::path trace_file = args.has("--trace") ? fs::path(args.value("--trace") + std::to_string(i) + ".jsonl") : fs::path();
     const auto start = std::chrono::steady_clock::now();
-    const CheckResult r = checker->check(request, rng);
+    const CheckResult r = check_grasp(checker, scene, object_index, grasp, gripper, i, id, trace_file);
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     all_ran = all_ran && r.status == Status::ok;
     char line[256];
@@ -160,16 +160,10 @@ int check(const std::vector<std::string>& argv) {
       ++tally[std::string("status ") + to_string(r.status)];
       std::cout << "  #" << i << ": " << to_string(r.status) << ": " << r.message << "\n";
     }
-    json v = {{"rank", i},
-              {"score", grasp.score},
-              {"status", to_string(r.status)},
-              {"message", r.message},
-              {"outcome", r.status == Status::ok ? to_string(r.outcome) : ""},
-              {"slip_m", r.slip_m},
-              {"contact_count", r.contact_count},
-              {"wall_time_s", wall_s},
-              {"diagnostics", diagnostics_to_json(r.diagnostics)}};
-    if (!request.trace_file.empty() && r.status == Status::ok) v["trace_file"] = request.trace_file.string();
+    json v = check_to_json(i, r);
+    v["score"] = grasp.score;
+    v["wall_time_s"] = wall_s;
+    if (!trace_file.empty() && r.status == Status::ok) v["trace_file"] = trace_file.string();
     verdicts.push_back(std::move(v));
   }
   if (n > 1) {

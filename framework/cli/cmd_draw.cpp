@@ -48,7 +48,7 @@ int draw(const std::vector<std::string>& argv) {
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   if (!args.has("--grasps")) throw UsageError("--grasps is required");
   if (!args.has("--out")) throw UsageError("--out is required");
-  const std::filesystem::path grasps_file = args.value("--grasps");
+  const std::filesystem::path grasps_file = args.input_path("--grasps");
   const std::filesystem::path grasps_dir = std::filesystem::absolute(grasps_file).parent_path();
   const GraspFile file = read_grasp_file(grasps_file);
 
@@ -61,7 +61,7 @@ int draw(const std::vector<std::string>& argv) {
   options.height_px = int(height);
 
   std::filesystem::path cloud_file;
-  if (args.has("--cloud")) cloud_file = args.value("--cloud");
+  if (args.has("--cloud")) cloud_file = args.input_path("--cloud");
   else if (!file.cloud_file.empty()) cloud_file = recorded_path(file.cloud_file, grasps_dir);
   else throw UsageError("--cloud is required: " + grasps_file.string() + " does not name its cloud");
   options.title = cloud_file.filename().string() + "  +  " + grasps_file.filename().string() + "  (" +
@@ -78,7 +78,7 @@ int draw(const std::vector<std::string>& argv) {
   // The C-shape outline needs the gripper; a grasps.json whose gripper file moved still draws.
   std::optional<GripperModel> gripper;
   if (args.has("--gripper")) {
-    gripper = load_gripper(args.value("--gripper"));
+    gripper = load_gripper(args.input_path("--gripper"));
   } else if (!file.gripper_file.empty()) {
     try {
       gripper = load_gripper(recorded_path(file.gripper_file, grasps_dir));

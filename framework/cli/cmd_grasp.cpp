@@ -7,7 +7,9 @@
 #include <graspbench/config.hpp>
 #include <graspbench/grasp_io.hpp>
 #include <graspbench/gripper.hpp>
+#include <graspbench/pipeline.hpp>
 #include <graspbench/registry.hpp>
+#include <graspbench/scene.hpp>
 
 #include <yaml-cpp/yaml.h>
 
@@ -21,7 +23,8 @@ namespace {
 
 const char* const kGraspUsage =
     "usage: graspbench grasp --cloud CLOUD.pcd|.ply [--synthesiser NAME] [--gripper FILE]\n"
-    "                        [--camera x,y,z] [--param key=value ...] [--seed S] [--out grasps.json]\n\n"
+    "                        [--camera x,y,z] [--param key=value ...] [--seed S] [--out grasps.json]\n"
+    "                        [--scene SCENE.yaml [--trial T] [--object FILE] [--label L] [--scene-camera I]]\n\n"
     "Runs one grasp synthesis on the object cloud and prints the best grasp, the per-step\n"
     "timings and the synthesiser's diagnostics.\n\n"
     "  --cloud FILE        the object's points (PCD or PLY; NaNs are dropped by the synthesiser)\n"
@@ -33,7 +36,18 @@ const char* const kGraspUsage =
     "                      is in the camera frame (camera at the origin) and so are the grasps.\n"
     "  --param key=value   a synthesiser parameter (repeatable; value in YAML syntax); unknown\n"
     "                      names and out-of-range values are errors\n"
-    "  --seed S            seed of the synthesiser's random numbers (default 0)\n"
+    "  --seed S            experiment seed (default 0): the synthesiser draws from the stream a run\n"
+    "                      with this seed gives it (docs/architecture.md)\n"
+    "  --scene FILE        the scene the cloud was taken in, sampled like trial T of an experiment:\n"
+    "                      its camera --scene-camera I (default 0) gives T_world_camera (the cloud is\n"
+    "                      in that camera's optical frame, as `scene render --object-out` writes it)\n"
+    "                      and its table the table plane, as the runner's segmenter would. Without a\n"
+    "                      plane a synthesiser cannot keep its fingers out of the table (cshape turns\n"
+    "                      its table checks off: see `graspbench plugins cshape`)\n"
+    "  --trial T           trial index for --scene (default 0)\n"
+    "  --object FILE       the scene's replaced target object, as in the experiment entry\n"
+    "  --label L           the experiment's scene label, when its entry sets `label:`\n"
+    "  --scene-camera I    which scene camera took the cloud (default 0)\n"
     "  --out FILE          write grasps.json (format: docs/grasps_json.md)\n\n"
     "exit: 0 a grasp was found, 1 none (status and reason printed), 2 bad usage/config";
 
@@ -77,16 +91,17 @@ std::string vec(const Eigen::Vector3d& v) {
 }
 
 int grasp(const std::vector<std::string>& argv) {
-  const Args args(argv, {"--cloud", "--synthesiser", "--gripper", "--camera", "--param", "--seed", "--out"}, {});
+  const Args args(argv, {"--cloud", "--synthesiser", "--gripper", "--camera", "--param", "--seed", "--out", "--scene", "--trial",
+                   "--object", "--label", "--scene-camera"}, {});
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   if (!args.has("--cloud")) throw UsageError("--cloud is required");
-  const std::filesystem::path cloud_file = args.value("--cloud");
+  const std::filesystem::path cloud_file = args.input_path("--cloud");
   const std::string name = args.value("--synthesiser", "cshape");
   const long long seed = args.integer("--seed", 0);
   if (seed < 0) throw UsageError("--seed must be >= 0");
 
   const std::filesystem::path gripper_file =
-      args.has("--gripper") ? std::filesystem::path(args.value("--gripper"))
+      args.has("--gripper") ? args.input_path("--gripper")
                             : resolve_data_path("configs/grippers/lacquey_fetch.yaml", std::filesystem::current_path());
   const GripperModel gripper = load_gripper(gripper_file);
 
@@ -106,7 +121,11 @@ int grasp(const std::vector<std::string>& argv) {
     }
   }
   const ParamSet param_set = read_params(info.descriptor.params, ConfigMap(params, "<command line>", "param"));
-  const auto synthesiser = registry.create<GraspSynthesizer>(name, param_set);
+  const Stage<GraspSynthesizer> synthesiser = make_stage<GraspSynthesizer>(registry, name, param_set);
+  if (args.has("--scene") && args.has("--camera")) throw UsageError("--scene and --camera exclude each other");
+  for (const char* flag : {"--trial", "--object", "--label", "--scene-camera"}) {
+    if (args.has(flag) && !args.has("--scene")) throw UsageError(std::string(flag) + " needs --scene");
+  }
 
   // The cloud, in the camera frame as the synthesiser expects.
   const PointCloud cloud_in = read_cloud(cloud_file);
@@ -126,12 +145,37 @@ int grasp(const std::vector<std::string>& argv) {
     cloud_camera = transform_cloud(cloud_in, T_world_camera.inverse(), "camera");
   }
 
-  GraspRequest request;
-  request.object_cloud_camera = &cloud_camera;
-  request.T_world_camera = T_world_camera;
-  request.gripper = &gripper;
-  Rng rng(static_cast<std::uint64_t>(seed));
-  const GraspResult result = synthesiser->synthesize(request, rng);
+  TrialId id;
+  id.seed = static_cast<std::uint64_t>(seed);
+  Perception perception;
+  if (args.has("--scene")) {
+    std::optional<std::filesystem::path> object;
+    if (args.has("--object")) object = args.input_path("--object");
+    const std::filesystem::path scene_path = args.input_path("--scene");
+    id.trial = static_cast<int>(args.non_negative("--trial", 0));
+    id.scene_label = args.has("--label") ? args.value("--label") : default_scene_label(scene_path, object);
+    const Scene scene = sample_scene(SceneFile(scene_path, object), id);
+    const long long camera = args.non_negative("--scene-camera", 0);
+    if (camera >= static_cast<long long>(scene.cameras.size())) {
+      throw UsageError("--scene-camera " + std::to_string(camera) + ": scene '" + scene.name + "' has " +
+                       std::to_string(scene.cameras.size()) + " camera(s)");
+    }
+    T_world_camera = scene.cameras[static_cast<std::size_t>(camera)].T_world_camera;
+    perception.frame.intrinsics = scene.cameras[static_cast<std::size_t>(camera)].intrinsics;
+    if (const auto plane = table_plane_camera(scene, T_world_camera)) {
+      perception.segmentation.has_table_plane = true;
+      perception.segmentation.table_plane_camera = *plane;
+    }
+  }
+  perception.frame.T_world_camera = T_world_camera;
+  perception.segmentation.object_cloud_camera = std::move(cloud_camera);
+  TrialRecord record("grasp", id, name);
+  const GraspResult result = synthesise(synthesiser, grasp_request(perception, gripper), id, record);
+  if (args.has("--scene")) {
+    std::cout << "scene: " << args.value("--scene") << " (label '" << id.scene_label << "', trial " << id.trial
+              << "): camera pose " << (perception.segmentation.has_table_plane ? "and table plane" : "(no table)")
+              << " from the scene\n";
+  }
 
   std::cout << "cloud: " << cloud_file.string() << " (" << cloud_in.size() << " points, " << cloud_in.count_finite()
             << " finite)\ngripper: " << gripper.name << " (" << gripper_file.string() << ")\nsynthesiser: " << name
@@ -140,7 +184,7 @@ int grasp(const std::vector<std::string>& argv) {
   std::cout << "\n";
   if (!result.grasps.empty()) {
     const Grasp& g = result.grasps.front();
-    const char* frame = args.has("--camera") ? "cloud frame" : "camera frame";
+    const char* frame = args.has("--camera") ? "cloud frame" : args.has("--scene") ? "world frame" : "camera frame";
     std::cout << "best grasp (" << result.grasps.size() << " returned; " << frame << "):\n"
               << "  centre_m        " << vec(g.centre_world()) << "\n"
               << "  approach (z_G)  " << vec(g.approach_axis_world()) << "\n"

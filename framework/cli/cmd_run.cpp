@@ -13,9 +13,10 @@ namespace {
 
 const char* const kRunUsage =
     "usage: graspbench run EXP.yaml [--out DIR] [--resume | --overwrite] [--trials N] [--seed S]\n"
-    "                      [--no-isolation] [--quiet]\n\n"
-    "Runs the experiment: every scene x trial x grasp synthesiser, each in a worker process (a\n"
-    "plugin that crashes or overruns its stage time limit is recorded as crash / timeout).\n"
+    "                      [--jobs N] [--no-isolation] [--quiet]\n\n"
+    "Runs the experiment: every scene x trial in a worker process that perceives once, each grasp\n"
+    "synthesiser of the trial in a forked child of it (a plugin that crashes or overruns its stage\n"
+    "time limit is recorded as crash / timeout). The same seed gives the same records for any --jobs.\n"
     "Writes DIR/results.jsonl (one record per trial x synthesiser, flushed as it goes),\n"
     "DIR/summary.csv and DIR/summary.md. DIR defaults to results/<experiment name>.\n\n"
     "  --out DIR        output folder\n"
@@ -23,16 +24,17 @@ const char* const kRunUsage =
     "  --overwrite      replace an existing DIR/results.jsonl\n"
     "  --trials N       trials per scene (overrides the file)\n"
     "  --seed S         experiment seed (overrides the file)\n"
+    "  --jobs N         trials run at once (default: the number of cores)\n"
     "  --no-isolation   run in this process (for a debugger; no crash protection)\n"
     "  --quiet          no progress output\n\n"
     "exit: 0 all records ran, 1 some records failed (error, crash, timeout), 2 bad usage/config";
 
 int run(const std::vector<std::string>& argv) {
-  const Args args(argv, {"--out", "--trials", "--seed"}, {"--resume", "--overwrite", "--no-isolation", "--quiet"});
+  const Args args(argv, {"--out", "--trials", "--seed", "--jobs"}, {"--resume", "--overwrite", "--no-isolation", "--quiet"});
   if (args.positional().size() != 1) throw UsageError("expected one experiment file");
   if (args.has("--resume") && args.has("--overwrite")) throw UsageError("--resume and --overwrite exclude each other");
   const Registry registry;
-  const Experiment experiment = load_experiment(args.positional()[0], registry);
+  const Experiment experiment = load_experiment(input_path(args.positional()[0]), registry);
   RunOptions options;
   options.out_dir = args.value("--out");
   options.resume = args.has("--resume");
@@ -43,6 +45,11 @@ int run(const std::vector<std::string>& argv) {
     const long long trials = args.integer("--trials", 1);
     if (trials < 1) throw UsageError("--trials must be >= 1");
     options.trials = static_cast<int>(trials);
+  }
+  if (args.has("--jobs")) {
+    const long long jobs = args.integer("--jobs", 1);
+    if (jobs < 1) throw UsageError("--jobs must be >= 1");
+    options.jobs = static_cast<int>(jobs);
   }
   if (args.has("--seed")) options.seed = static_cast<std::uint64_t>(args.non_negative("--seed", 0));
   const RunSummary summary = run_experiment(experiment, registry, options);
@@ -67,7 +74,7 @@ int validate(const std::vector<std::string>& argv) {
   const Args args(argv, {}, {});
   if (args.positional().size() != 1) throw UsageError("expected one experiment file");
   const Registry registry;
-  const std::filesystem::path file = args.positional()[0];
+  const std::filesystem::path file = input_path(args.positional()[0]);
   if (is_planner_benchmark_file(file)) {
     const PlannerBenchmarkProblem problem = load_planner_benchmark(file, registry);
     std::cout << file.string() << ": valid planner benchmark '" << problem.name << "'\n";

@@ -6,8 +6,8 @@
 #include <graspbench/cloud_io.hpp>
 #include <graspbench/config.hpp>
 #include <graspbench/depth_image.hpp>
+#include <graspbench/pipeline.hpp>
 #include <graspbench/registry.hpp>
-#include <graspbench/rng.hpp>
 #include <graspbench/scene.hpp>
 #include <graspbench/segmenter.hpp>
 #include <graspbench/sensor.hpp>
@@ -47,8 +47,8 @@ const char* const kSceneRenderUsage =
     "2 on a usage or configuration error.";
 
 template <class Interface>
-std::shared_ptr<Interface> load(const Registry& registry, const std::string& name, PluginKind kind,
-                                const std::string& params_file) {
+Stage<Interface> load(const Registry& registry, const std::string& name, PluginKind kind,
+                      const std::string& params_file) {
   const PluginInfo& info = registry.info(name);
   if (info.descriptor.kind != kind) {
     throw UsageError("plugin '" + name + "' is a " + to_string(info.descriptor.kind) + ", not a " + to_string(kind));
@@ -57,7 +57,7 @@ std::shared_ptr<Interface> load(const Registry& registry, const std::string& nam
   if (!params_file.empty()) {
     params = read_params(info.descriptor.params, ConfigMap(load_yaml_file(params_file), params_file, "params"));
   }
-  return registry.create<Interface>(name, params);
+  return make_stage<Interface>(registry, name, params);
 }
 
 int render(const std::vector<std::string>& argv) {
@@ -80,34 +80,41 @@ int render(const std::vector<std::string>& argv) {
   if (ext != ".pcd" && ext != ".ply") throw UsageError("--out must end in .pcd or .ply");
 
   std::optional<fs::path> object;
-  if (args.has("--object")) object = fs::path(args.value("--object"));
-  const SceneFile scene_file(args.positional()[0], object);
-  // The experiment runner's scene label: the file stem, plus "/<object>" when the target is
-  // replaced (objects/<name>/object.yaml -> <name>), so --seed/--trial reproduce a trial's view.
-  std::string label = args.value("--label");
-  if (label.empty()) {
-    label = fs::path(args.positional()[0]).stem().string();
-    if (object) label += "/" + (object->stem() == "object" ? object->parent_path().filename().string() : object->stem().string());
-  }
-  Rng scene_rng = make_rng(static_cast<std::uint64_t>(seed), static_cast<std::uint64_t>(trial), "scene@" + label);
-  const Scene scene = scene_file.sample(scene_rng);
-  if (camera >= static_cast<long long>(scene.cameras.size())) {
-    throw UsageError("--camera " + std::to_string(camera) + ": scene '" + scene.name + "' has " +
-                     std::to_string(scene.cameras.size()) + " camera(s)");
+  if (args.has("--object")) object = args.input_path("--object");
+  const fs::path scene_path = input_path(args.positional()[0]);
+  const SceneFile scene_file(scene_path, object);
+  // The experiment runner's scene label, so --seed/--trial reproduce a trial's view.
+  TrialId id;
+  id.seed = static_cast<std::uint64_t>(seed);
+  id.trial = static_cast<int>(trial);
+  id.scene_label = args.has("--label") ? args.value("--label") : default_scene_label(scene_path, object);
+  const std::string& label = id.scene_label;
+  {
+    Rng scene_rng = stage_rng(id, "scene", "");
+    const Scene preview = scene_file.sample(scene_rng);
+    if (camera >= static_cast<long long>(preview.cameras.size())) {
+      throw UsageError("--camera " + std::to_string(camera) + ": scene '" + preview.name + "' has " +
+                       std::to_string(preview.cameras.size()) + " camera(s)");
+    }
   }
 
   const Registry registry;
   const std::string sensor_name = args.value("--sensor", "depth_camera");
   const auto sensor = load<Sensor>(registry, sensor_name, PluginKind::sensor, args.value("--params"));
-  SensorRequest request;
-  request.scene = &scene;
-  request.camera_index = static_cast<int>(camera);
-  Rng sensor_rng = make_rng(static_cast<std::uint64_t>(seed), static_cast<std::uint64_t>(trial), "sensor@" + label);
-  const SensorFrame frame = sensor->capture(request, sensor_rng);
-  if (frame.status != Status::ok) {
-    std::cerr << "graspbench: sensor " << sensor_name << ": " << to_string(frame.status) << ": " << frame.message << "\n";
+  Stage<Segmenter> segmenter;
+  if (args.has("--segmenter")) {
+    segmenter = load<Segmenter>(registry, args.value("--segmenter"), PluginKind::segmenter,
+                                args.value("--segmenter-params"));
+  }
+  TrialRecord record("scene_render", id, "-");
+  Perception perception;
+  perceive(sensor, segmenter, &scene_file, static_cast<int>(camera), id, record, &perception);
+  const SensorFrame& frame = perception.frame;
+  if (!perception.scene || frame.status != Status::ok) {
+    std::cerr << "graspbench: sensor " << sensor_name << ": " << record.json().value("message", "") << "\n";
     return kTrialsFailed;
   }
+  const Scene& scene = *perception.scene;
   const SceneObject& target = scene.objects[scene.target_object];
   const Eigen::Vector3d p = target.T_world_object.translation();
   std::cout << "scene '" << label << "' (seed " << seed << ", trial " << trial << "): target " << target.model.name
@@ -130,11 +137,9 @@ int render(const std::vector<std::string>& argv) {
     std::cout << "  wrote " << png.string() << "\n";
   }
 
-  if (args.has("--segmenter")) {
-    const std::string seg_name = args.value("--segmenter");
-    const auto segmenter = load<Segmenter>(registry, seg_name, PluginKind::segmenter, args.value("--segmenter-params"));
-    Rng seg_rng = make_rng(static_cast<std::uint64_t>(seed), static_cast<std::uint64_t>(trial), "segmenter@" + label);
-    const Segmentation seg = segmenter->segment(frame, seg_rng);
+  if (segmenter) {
+    const std::string& seg_name = segmenter.name;
+    const Segmentation& seg = perception.segmentation;
     std::cout << "  " << seg_name << ": " << to_string(seg.status);
     if (!seg.message.empty()) std::cout << " (" << seg.message << ")";
     std::cout << ", object cloud " << seg.object_cloud_camera.count_finite() << " points, " << seg.cluster_count

@@ -1,5 +1,7 @@
 #include "command.hpp"
 
+#include <graspbench/config.hpp>
+
 #include <algorithm>
 
 namespace graspbench::cli {
@@ -63,6 +65,14 @@ std::string Args::value(const std::string& flag, const std::string& fallback) co
   for (auto it = values_.rbegin(); it != values_.rend(); ++it)
     if (it->first == flag) return it->second;
   return fallback;
+}
+
+std::filesystem::path input_path(const std::string& text) {
+  return text.empty() ? std::filesystem::path() : graspbench::resolve_data_path(text, {});
+}
+
+std::filesystem::path Args::input_path(const std::string& flag) const {
+  return has(flag) ? cli::input_path(value(flag)) : std::filesystem::path();
 }
 
 std::vector<std::string> Args::values(const std::string& flag) const {

@@ -2,6 +2,7 @@
 // Sub-command registration for the graspbench CLI: each cli/cmd_*.cpp defines one command and
 // registers it with a static GRASPBENCH_COMMAND, so main.cpp never lists commands by hand.
 
+#include <filesystem>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -34,6 +35,10 @@ class Args {
   long long integer(const std::string& flag, long long fallback) const;
   /// An integer that must be >= 0 (seeds, trial indices, counts).
   long long non_negative(const std::string& flag, long long fallback) const;
+  /// The value of an input-file flag, looked up as a path in a YAML file is: as given (absolute
+  /// or from the working folder), else under the data roots (resolve_data_path), so
+  /// `--gripper configs/grippers/x.yaml` works from any folder. Empty when the flag is absent.
+  std::filesystem::path input_path(const std::string& flag) const;
   /// Every value of a flag given several times (e.g. --param a=1 --param b=2).
   std::vector<std::string> values(const std::string& flag) const;
   const std::vector<std::string>& positional() const { return positional_; }
@@ -44,6 +49,9 @@ class Args {
   std::vector<std::string> positional_;
   bool help_ = false;
 };
+
+/// A command-line input file (a positional argument) looked up as Args::input_path does.
+std::filesystem::path input_path(const std::string& text);
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;

@@ -2,6 +2,8 @@
 #include "command.hpp"
 
 #include <graspbench/error.hpp>
+#include <graspbench/experiment.hpp>
+#include <graspbench/plugin.hpp>
 #include <graspbench/safe_io.hpp>
 
 #include <iostream>
@@ -10,7 +12,8 @@ namespace {
 
 void print_overview() {
   std::cout << "graspbench — a workbench for grasping unknown objects\n\n"
-               "usage: graspbench <command> [options]   (graspbench <command> --help for details)\n\n"
+               "usage: graspbench <command> [options]   (graspbench <command> --help for details)\n"
+               "       graspbench --version\n\n"
                "commands:\n";
   for (const auto& c : graspbench::cli::commands()) {
     std::cout << "  " << c.name << std::string(c.name.size() < 20 ? 20 - c.name.size() : 1, ' ') << c.summary << "\n";
@@ -50,6 +53,11 @@ int main(int argc, char** argv) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     print_overview();
     return args.empty() ? kUsage : kOk;
+  }
+  if (args[0] == "--version") {
+    std::cout << "graspbench " << graspbench::graspbench_version() << " (plugin ABI " << GRASPBENCH_ABI_VERSION
+              << ")\n";
+    return kOk;
   }
   std::size_t words = 0;
   const Command* command = find_command(args, &words);

@@ -1,12 +1,15 @@
 // The pipeline on the shipped plugins (depth_camera -> table_segmenter -> cshape -> bullet_check).
 #include "test_support.hpp"
 
+#include <graspbench/pipeline.hpp>
 #include <graspbench/runner.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <functional>
+#include <map>
 
 namespace graspbench {
 namespace {
@@ -34,13 +37,47 @@ std::vector<json> read_jsonl(const fs::path& file) {
   return out;
 }
 
+/// A record without what measures the machine (times) or names the stage (label, id).
+json result_part(json r) {
+  std::function<void(json&)> strip = [&](json& j) {
+    if (j.is_object()) {
+      for (auto it = j.begin(); it != j.end();) {
+        const std::string key = it.key();
+        if (key == "time_s" || key == "wall_time_s" || key == "step_times_s" || key == "planning_time_s" ||
+            key == "simplification_time_s") {
+          it = j.erase(it);
+        } else {
+          strip(*it);
+          ++it;
+        }
+      }
+    } else if (j.is_array()) {
+      for (auto& e : j) strip(e);
+    }
+  };
+  strip(r);
+  r.erase("synthesizer");
+  r.erase("id");
+  return r;
+}
+
+std::map<std::string, json> by_id(const std::vector<json>& records) {
+  std::map<std::string, json> out;
+  for (const auto& r : records) out[r["id"].get<std::string>()] = r;
+  return out;
+}
+
 class PipelineTest : public ::testing::Test {
  protected:
-  std::vector<json> run(const std::string& yaml, const std::string& name) {
+  std::vector<json> run(const std::string& yaml, const std::string& name, int jobs = 1, bool resume = false,
+                        std::optional<std::uint64_t> seed = std::nullopt) {
     const fs::path file = dir_.write(name + ".yaml", yaml);
     RunOptions options;
     options.out_dir = dir_.path() / name;
     options.quiet = true;
+    options.jobs = jobs;
+    options.resume = resume;
+    options.seed = seed;
     return read_jsonl(run_experiment(load_experiment(file, registry_), registry_, options).results_file);
   }
   test::TempDir dir_;
@@ -84,6 +121,137 @@ TEST_F(PipelineTest, DuplicateCheckerLabelsAreAConfigError) {
     FAIL() << "duplicate checker labels were accepted";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("pipeline.checker[1].label"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(PipelineTest, RenamingOrReorderingGraspStagesGivesIdenticalRecords) {
+  const auto a = run(mug_experiment("    - {plugin: cshape}\n    - {plugin: cshape, label: all, params: {mode: all}}\n",
+                                    " {plugin: bullet_check}"),
+                     "labels_a");
+  const auto b = run(mug_experiment("    - {plugin: cshape, label: every, params: {mode: all}}\n"
+                                    "    - {plugin: cshape, label: lacquey_first}\n",
+                                    " {plugin: bullet_check, label: physics}"),
+                     "labels_b");
+  ASSERT_EQ(a.size(), 4u);
+  ASSERT_EQ(b.size(), 4u);
+  std::map<std::string, std::string> renamed = {{"cshape", "lacquey_first"}, {"all", "every"}};
+  for (const auto& ra : a) {
+    const json* match = nullptr;
+    for (const auto& rb : b)
+      if (rb["trial"] == ra["trial"] && rb["synthesizer"] == renamed[ra["synthesizer"].get<std::string>()]) match = &rb;
+    ASSERT_NE(match, nullptr) << ra.dump();
+    json pa = result_part(ra), pb = result_part(*match);
+    pa.erase("verdicts");  // keyed by the checker's label, renamed too
+    pb.erase("verdicts");
+    pa.erase("experiment_hash");
+    pb.erase("experiment_hash");
+    EXPECT_EQ(pa, pb) << "stage labels changed a result";
+  }
+}
+
+TEST_F(PipelineTest, PerceptionRunsOncePerTrialAndEverySynthesiserSeesItsResult) {
+  const auto records = run(mug_experiment("    - {plugin: cshape}\n    - {plugin: cshape, label: all, params: {mode: all}}\n",
+                                          " {plugin: bullet_check}"),
+                           "once");
+  ASSERT_EQ(records.size(), 4u);
+  for (const auto& r : records) {
+    for (const auto& s : records) {
+      if (s["trial"] != r["trial"]) continue;
+      EXPECT_EQ(r["object_points"], s["object_points"]);
+      EXPECT_EQ(r["stages"]["segmenter"]["diagnostics"]["values"], s["stages"]["segmenter"]["diagnostics"]["values"]);
+      // The perception stages were timed once, in the trial's worker: the same figure in both.
+      EXPECT_EQ(r["stages"]["sensor"]["time_s"], s["stages"]["sensor"]["time_s"]);
+    }
+  }
+}
+
+TEST_F(PipelineTest, SameSeedSameRecordsForEveryJobCount) {
+  const std::string yaml = mug_experiment("    - {plugin: cshape}\n    - {plugin: misbehaving_synthesizer, label: segv, "
+                                          "params: {mode: segfault}}\n",
+                                          " {plugin: bullet_check}", 3);
+  const auto one = by_id(run(yaml, "jobs1", 1));
+  const auto three = by_id(run(yaml, "jobs3", 3));
+  ASSERT_EQ(one.size(), 6u);
+  ASSERT_EQ(three.size(), one.size());
+  for (const auto& [id, r] : one) {
+    ASSERT_TRUE(three.count(id)) << id;
+    EXPECT_EQ(result_part(r), result_part(three.at(id))) << id;
+    // A crashing synthesiser costs its own record only: its sibling of the same trial is unharmed.
+    if (r["synthesizer"] == "segv") EXPECT_EQ(r["status"], "crash");
+    else EXPECT_NE(r["status"], "crash");
+  }
+}
+
+TEST_F(PipelineTest, ResumeRefusesAChangedExperimentAndNamesTheChange) {
+  run(mug_experiment("    - {plugin: cshape}\n", " {plugin: bullet_check}", 1), "resume");
+  try {
+    run(mug_experiment("    - {plugin: cshape, params: {mode: all}}\n", " {plugin: bullet_check}", 2), "resume", 1, true);
+    FAIL() << "--resume accepted a changed parameter";
+  } catch (const ResumeMismatchError& e) {
+    EXPECT_NE(std::string(e.what()).find("pipeline.grasp.cshape"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("mode=all"), std::string::npos) << e.what();
+  }
+  try {
+    run(mug_experiment("    - {plugin: cshape}\n", " {plugin: bullet_check}", 2), "resume", 1, true, 7);
+    FAIL() << "--resume accepted another seed";
+  } catch (const ResumeMismatchError& e) {
+    EXPECT_NE(std::string(e.what()).find("recorded with seed 2018, this run uses seed 7"), std::string::npos)
+        << e.what();
+  }
+  // The unchanged experiment resumes: one more trial, the first record kept.
+  const auto resumed = run(mug_experiment("    - {plugin: cshape}\n", " {plugin: bullet_check}", 2), "resume", 1, true);
+  EXPECT_EQ(resumed.size(), 2u);
+  EXPECT_EQ(resumed[0]["experiment_hash"], resumed[1]["experiment_hash"]);
+}
+
+TEST_F(PipelineTest, EveryRecordReplaysToTheSameOutcomeAndSlip) {
+  // mode: all finds a grasp on every trial of the mug, so every record has checks to reproduce.
+  const std::string yaml =
+      mug_experiment("    - {plugin: cshape, params: {mode: all}}\n", " {plugin: bullet_check, top_n: 2}", 2);
+  const auto records = run(yaml, "replay");
+  ASSERT_EQ(records.size(), 2u);
+  for (const auto& r : records) {
+    ASSERT_TRUE(r.contains("check_outcome")) << r.dump();
+    ReplayOptions options;
+    options.trace_file = dir_.path() / ("trace_" + r["id"].get<std::string>() + ".jsonl");
+    const ReplayResult replay = replay_record(dir_.path() / "replay", r["id"], registry_, options);
+    EXPECT_TRUE(replay.differences.empty()) << r["id"] << ": " << replay.differences.front();
+    EXPECT_EQ(replay.replayed["check_outcome"], r["check_outcome"]);
+    EXPECT_EQ(replay.replayed["stages"]["checker"]["checks"][0]["slip_m"], r["stages"]["checker"]["checks"][0]["slip_m"]);
+    EXPECT_TRUE(fs::exists(options.trace_file));
+  }
+}
+
+TEST_F(PipelineTest, ArtifactsAreSavedPerRecord) {
+  const auto records = run(
+      "artifacts: true\n" + mug_experiment("    - {plugin: cshape, params: {mode: all}}\n", " {plugin: bullet_check}", 1),
+      "artifacts");
+  ASSERT_EQ(records.size(), 1u);
+  const fs::path dir = dir_.path() / "artifacts" / "records" / records[0]["id"].get<std::string>();
+  EXPECT_TRUE(fs::exists(dir / "object.pcd"));
+  EXPECT_TRUE(fs::exists(dir / "grasps.json"));
+  EXPECT_TRUE(fs::exists(dir / "trace.jsonl"));
+  EXPECT_EQ(records[0]["id"], "table_single+mug.t0.cshape");
+}
+
+TEST_F(PipelineTest, TheHostRefusesInvalidPluginResultsNamingPluginAndValue) {
+  const std::map<std::string, std::string> expected = {{"ok_empty", "status ok with no grasp"},
+                                                       {"nan_pose", "non-finite pose"},
+                                                       {"skewed_rotation", "not orthonormal"},
+                                                       {"negative_opening", "opening_width_m = -0.01"}};
+  std::string grasp;
+  for (const auto& [mode, text] : expected)
+    grasp += "    - {plugin: misbehaving_synthesizer, label: " + mode + ", params: {mode: " + mode + "}}\n";
+  const auto records = run(mug_experiment(grasp, " {plugin: bullet_check}", 1), "invalid");
+  ASSERT_EQ(records.size(), expected.size());
+  for (const auto& r : records) {
+    const std::string mode = r["synthesizer"];
+    EXPECT_EQ(r["status"], "error") << r.dump();
+    EXPECT_EQ(r["failed_stage"], "grasp");
+    const std::string message = r.value("message", "");
+    EXPECT_NE(message.find("misbehaving_synthesizer"), std::string::npos) << message;
+    EXPECT_NE(message.find(expected.at(mode)), std::string::npos) << message;
+    EXPECT_FALSE(r.contains("verdicts")) << "an invalid grasp was physics-checked: " << r.dump();
   }
 }
 

@@ -51,6 +51,7 @@ struct Experiment {
   /// Every checker judges the same grasps; the first is the primary one, whose verdict fills the
   /// record's check_outcome / check_success (and the summaries). Labels are unique.
   std::vector<StageConfig> checkers;
+  bool artifacts = false;          ///< save object cloud, grasps and check trace per record
   double pregrasp_offset_m = 0.10; ///< grasp execution: back-off along the approach axis
   double plan_time_limit_s = 3.0;  ///< grasp execution: planning time limit
   /// Optional published figures to print beside the results, per scene label:
@@ -58,6 +59,26 @@ struct Experiment {
   std::map<std::string, std::map<std::string, double>> reference;
   std::string reference_source;    ///< where the reference figures come from
 };
+
+/// Parses and validates `file`: unknown keys, wrong types, out-of-range values, unknown plugins
+/// (with the closest names), undeclared parameters and missing files are ConfigErrors.
+Experiment load_experiment(const std::filesystem::path& file, const Registry& registry);
+
+/// What a run's records depend on, part by part: graspbench version and plugin ABI, name, seed,
+/// every stage's plugin with its resolved parameters, each gripper and scene by its file contents
+/// (scene file, replaced target object and its mesh). Records carry hash(); the results folder
+/// keeps the parts (experiment_hash.json), so --resume can name what changed.
+struct ExperimentFingerprint {
+  std::map<std::string, std::string> parts;  ///< e.g. "pipeline.grasp.cshape" -> "cshape mode=first ..."
+  std::string hash() const;                  ///< 16 hex digits (FNV-1a 64 of the parts)
+  /// "key: before -> now" for every part that differs from `before`.
+  std::vector<std::string> differences(const ExperimentFingerprint& before) const;
+};
+
+ExperimentFingerprint fingerprint(const Experiment& experiment, std::uint64_t seed);
+
+/// The graspbench version ("0.1.0"), as `graspbench --version` prints it.
+const char* graspbench_version();
 
 /// Parses and validates `file`: unknown keys, wrong types, out-of-range values, unknown plugins
 /// (with the closest names), undeclared parameters and missing files are ConfigErrors.

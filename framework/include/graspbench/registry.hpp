@@ -42,6 +42,9 @@ class Registry {
   std::optional<std::filesystem::path> library_of(const std::string& name) const;
   /// Loads and returns plugin `name`; throws Error (with the closest names) when unknown.
   const PluginInfo& info(const std::string& name) const;
+  /// Loads plugin `name` of kind `kind`; when no such plugin exists, throws Error suggesting
+  /// only plugins of that kind and naming every folder searched (GRASPBENCH_PLUGIN_PATH first).
+  const PluginInfo& info(const std::string& name, PluginKind kind) const;
   /// Loads every plugin found; libraries that fail are returned in `failures` (path, reason).
   std::vector<PluginInfo> load_all(std::vector<std::pair<std::filesystem::path, std::string>>* failures) const;
 
@@ -60,6 +63,8 @@ class Registry {
 
  private:
   [[noreturn]] void throw_wrong_interface(const std::string& name) const;
+  std::string unknown_plugin_text(const std::string& name, const std::string& what,
+                                  const std::vector<std::string>& candidates) const;
   std::shared_ptr<LoadedLibrary> open(const std::filesystem::path& library) const;
 
   std::vector<std::filesystem::path> search_path_;

@@ -1,7 +1,8 @@
 #pragma once
 /// \file runner.hpp
-/// Runs an experiment: trials × synthesisers, each in a worker process so a plugin that crashes
-/// or hangs is recorded (crash / timeout) and the run goes on. Results are appended to
+/// Runs an experiment: each trial in a worker process (perception once), each of its synthesisers
+/// in a forked child of that worker, so a plugin that crashes or hangs is recorded (crash /
+/// timeout) and the run goes on. Up to `jobs` trials run at once. Results are appended to
 /// <out>/results.jsonl, one flushed record per trial × synthesiser, and summarised at the end.
 
 #include <graspbench/error.hpp>
@@ -18,7 +19,8 @@ struct RunOptions {
   bool overwrite = false;              ///< replace an existing results.jsonl (else it is an error)
   std::optional<int> trials;           ///< overrides the experiment's trials
   std::optional<std::uint64_t> seed;   ///< overrides the experiment's seed
-  bool isolate = true;                 ///< run each unit of work in a forked worker
+  std::optional<int> jobs;             ///< trials run at once (default: default_jobs())
+  bool isolate = true;                 ///< run each trial and synthesiser in a forked worker
   bool quiet = false;                  ///< no progress output
 };
 
@@ -33,6 +35,15 @@ struct RunSummary {
 
 /// Thrown when the output folder already holds results and neither resume nor overwrite is set.
 struct ResultsExistError : Error {
+  using Error::Error;
+};
+
+/// The number of cores (what `--jobs` defaults to).
+int default_jobs();
+
+/// Thrown by --resume when the folder's records came from a different experiment, seed or
+/// graspbench version; the message names each part that changed.
+struct ResumeMismatchError : Error {
   using Error::Error;
 };
 

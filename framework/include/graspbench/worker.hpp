@@ -5,6 +5,7 @@
 /// and goes on. The worker reports back through text lines (e.g. JSON), each delivered to the
 /// host as it arrives, so a long unit can move its deadline stage by stage.
 
+#include <chrono>
 #include <functional>
 #include <optional>
 #include <string>
@@ -38,6 +39,35 @@ struct WorkerOutcome {
 const char* to_string(WorkerOutcome::Kind kind);
 /// "SIGSEGV", "SIGABRT", ...
 std::string signal_name(int signal);
+
+/// A forked worker that the caller multiplexes with others (poll() on fd(), then read()), so a
+/// host can keep N workers busy. run_in_worker() is one WorkerProcess waited for alone.
+class WorkerProcess {
+ public:
+  using Clock = std::chrono::steady_clock;
+  using OnMessage = std::function<std::optional<double>(const std::string&)>;
+  /// Forks; the child runs `work` as in run_in_worker().
+  WorkerProcess(const std::function<void(WorkerChannel&)>& work, double time_limit_s, OnMessage on_message);
+  ~WorkerProcess();  ///< kills and reaps a child still running
+  WorkerProcess(const WorkerProcess&) = delete;
+  WorkerProcess& operator=(const WorkerProcess&) = delete;
+
+  int fd() const { return fd_; }
+  Clock::time_point deadline() const { return deadline_; }
+  /// Reads what the pipe holds and delivers complete lines; false once the pipe is closed.
+  bool read();
+  /// Reaps the child: kills it first when `timed_out` (or when it outlives its deadline after
+  /// closing the pipe). Call once, after read() returned false or the deadline passed.
+  WorkerOutcome finish(bool timed_out);
+
+ private:
+  int pid_ = -1, fd_ = -1;
+  Clock::time_point start_, deadline_;
+  OnMessage on_message_;
+  std::string pending_;
+  std::vector<std::string> messages_;
+  bool finished_ = false;
+};
 
 /// Forks; the child runs `work` and exits 0 (1 when `work` throws; the exception's message is
 /// sent as a last line "worker-exception: ..."). The parent enforces `time_limit_s` (wall time

@@ -1,5 +1,6 @@
 #include <graspbench/config.hpp>
 #include <graspbench/conformance.hpp>
+#include <graspbench/pipeline.hpp>
 #include <graspbench/grasp_checker.hpp>
 #include <graspbench/grasp_synthesizer.hpp>
 #include <graspbench/motion_planner.hpp>
@@ -247,13 +248,11 @@ std::string check_synthesizer(const Context& c) {
     request.object_cloud_camera = &cloud;
     Rng ra = make_rng(7, 1, "conformance"), rb = make_rng(7, 1, "conformance");
     const GraspResult ga = a->synthesize(request, ra), gb = b->synthesize(request, rb);
+    // The host's own check of a result comes first: a NaN pose is reported as one, not as two
+    // runs that differ (NaN != NaN).
+    const std::string problem = grasp_result_problem(ga);
+    expect(problem.empty(), "invalid result: " + problem);
     expect(same_grasps(ga, gb), "two runs with the same seed gave different grasps");
-    expect(ga.status != Status::ok || !ga.grasps.empty(), "status ok but no grasp");
-    for (const auto& g : ga.grasps) {
-      expect(g.T_world_grasp.matrix().allFinite(), "a grasp pose is not finite");
-      expect((g.T_world_grasp.linear().transpose() * g.T_world_grasp.linear() - Eigen::Matrix3d::Identity()).norm() < 1e-6,
-             "a grasp rotation is not orthonormal");
-    }
     detail += std::string(type == GripperType::parallel_jaw ? "parallel: " : "under-actuated: ") + to_string(ga.status) +
               ", " + std::to_string(ga.grasps.size()) + " grasps; ";
   }

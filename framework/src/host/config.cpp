@@ -269,15 +269,19 @@ std::vector<fs::path> data_roots() {
     while (std::getline(list, item, ':'))
       if (!item.empty()) roots.emplace_back(item);
   }
-#ifdef GRASPBENCH_SOURCE_DIR
-  roots.emplace_back(GRASPBENCH_SOURCE_DIR);
-#endif
-  // An installed tree keeps its data beside its library: <prefix>/lib/.. /share/graspbench.
+  // An installed tree keeps its data beside its library (<prefix>/lib/../share/graspbench) and
+  // reads nothing from the source tree it was built from, so a copied prefix runs anywhere; a
+  // build tree (no share/ beside its lib/) reads the source tree's data.
   const fs::path libdir = boost::dll::this_line_location().parent_path().string();
-  roots.push_back(libdir.parent_path() / "share" / "graspbench");
-#ifdef GRASPBENCH_INSTALL_DATA_DIR
-  roots.emplace_back(GRASPBENCH_INSTALL_DATA_DIR);
+  const fs::path installed = libdir.parent_path() / "share" / "graspbench";
+  std::error_code ec;
+  if (fs::is_directory(installed, ec)) {
+    roots.push_back(installed);
+  } else {
+#ifdef GRASPBENCH_SOURCE_DIR
+    roots.emplace_back(GRASPBENCH_SOURCE_DIR);
 #endif
+  }
   return roots;
 }
 

@@ -51,9 +51,6 @@ std::vector<fs::path> Registry::default_search_path() {
   const fs::path libdir = boost::dll::this_line_location().parent_path().string();
   path.push_back(libdir.parent_path() / "plugins");
   path.push_back(libdir / "graspbench" / "plugins");
-#ifdef GRASPBENCH_INSTALL_PLUGIN_DIR
-  path.emplace_back(GRASPBENCH_INSTALL_PLUGIN_DIR);
-#endif
   std::vector<fs::path> unique;
   for (auto& p : path) {
     std::error_code ec;
@@ -137,21 +134,40 @@ std::optional<fs::path> Registry::library_of(const std::string& name) const {
   return it->second;
 }
 
+std::string Registry::unknown_plugin_text(const std::string& name, const std::string& what,
+                                          const std::vector<std::string>& candidates) const {
+  std::string text = "unknown " + what + " '" + name + "'";
+  auto close = closest_matches(name, candidates, 3);
+  if (!close.empty()) {
+    std::string list;
+    for (const auto& c : close) list += (list.empty() ? "" : ", ") + c;
+    text += "; closest known: " + list;
+  }
+  const char* env = std::getenv("GRASPBENCH_PLUGIN_PATH");
+  text += " (searched: GRASPBENCH_PLUGIN_PATH=" + std::string(env && *env ? env : "<unset>") + ", then";
+  for (const auto& dir : search_path_) text += " " + dir.string();
+  return text + ")";
+}
+
+const PluginInfo& Registry::info(const std::string& name, PluginKind kind) const {
+  if (library_of(name)) return info(name);
+  std::vector<std::string> same_kind;
+  for (const auto& candidate : names()) {
+    try {
+      if (info(candidate).descriptor.kind == kind) same_kind.push_back(candidate);
+    } catch (const Error&) {
+      // a broken library is no suggestion
+    }
+  }
+  throw Error(unknown_plugin_text(name, std::string(to_string(kind)) + " plugin", same_kind));
+}
+
 const PluginInfo& Registry::info(const std::string& name) const {
   auto cached = infos_.find(name);
   if (cached != infos_.end()) return cached->second;
   auto file = library_of(name);
   if (!file) {
-    std::string text = "unknown plugin '" + name + "'";
-    auto close = closest_matches(name, names(), 3);
-    if (!close.empty()) {
-      std::string list;
-      for (const auto& c : close) list += (list.empty() ? "" : ", ") + c;
-      text += "; closest known: " + list;
-    }
-    text += " (searched:";
-    for (const auto& dir : search_path_) text += " " + dir.string();
-    throw Error(text + ")");
+    throw Error(unknown_plugin_text(name, "plugin", names()));
   }
   PluginInfo loaded = load(*file);
   if (loaded.descriptor.name != name) {

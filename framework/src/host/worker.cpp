@@ -1,6 +1,7 @@
 #include <graspbench/worker.hpp>
 
 #include <poll.h>
+#include <sys/prctl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -87,6 +88,8 @@ WorkerOutcome run_in_process(const std::function<void(WorkerChannel&)>& work,
 }
 
 [[noreturn]] void run_child(const std::function<void(WorkerChannel&)>& work, int fd) {
+  // A worker killed for overrunning takes its own forked children with it.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   WorkerChannel channel(fd);
   int code = 0;
   try {
@@ -104,75 +107,76 @@ WorkerOutcome run_in_process(const std::function<void(WorkerChannel&)>& work,
 }
 }  // namespace
 
-WorkerOutcome run_in_worker(const std::function<void(WorkerChannel&)>& work, double time_limit_s,
-                            const std::function<std::optional<double>(const std::string&)>& on_message,
-                            bool isolate) {
-  if (!isolate) return run_in_process(work, on_message);
-
+WorkerProcess::WorkerProcess(const std::function<void(WorkerChannel&)>& work, double time_limit_s,
+                             OnMessage on_message)
+    : on_message_(std::move(on_message)) {
   int fds[2];
   if (::pipe(fds) != 0) throw std::runtime_error(std::string("pipe() failed: ") + std::strerror(errno));
   std::fflush(nullptr);  // buffered output must not be written twice by the child
-  const auto start = Clock::now();
+  start_ = Clock::now();
+  deadline_ = start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(time_limit_s));
   const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork() failed: ") + std::strerror(errno));
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw std::runtime_error(std::string("fork() failed: ") + std::strerror(errno));
+  }
   if (pid == 0) {
     ::close(fds[0]);
     run_child(work, fds[1]);
   }
   ::close(fds[1]);
+  pid_ = pid;
+  fd_ = fds[0];
+}
 
-  WorkerOutcome outcome;
-  auto deadline = start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(time_limit_s));
-  std::string pending;
-  bool open = true;
-  bool timed_out = false;
+WorkerProcess::~WorkerProcess() {
+  if (!finished_) finish(true);
+}
+
+bool WorkerProcess::read() {
   char buffer[4096];
-  while (open) {
-    const double remaining_ms = std::chrono::duration<double, std::milli>(deadline - Clock::now()).count();
-    if (remaining_ms <= 0) {
-      timed_out = true;
-      break;
-    }
-    pollfd p{fds[0], POLLIN, 0};
-    const int ready = ::poll(&p, 1, static_cast<int>(std::min(remaining_ms + 1.0, 1e9)));
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready <= 0) continue;  // re-check the deadline
-    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+  while (true) {
+    const ssize_t n = ::read(fd_, buffer, sizeof buffer);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      open = false;
-      break;
-    }
-    pending.append(buffer, static_cast<std::size_t>(n));
-    for (std::size_t eol; (eol = pending.find('\n')) != std::string::npos;) {
-      std::string line = pending.substr(0, eol);
-      pending.erase(0, eol + 1);
-      if (on_message) {
-        if (auto limit = on_message(line)) {
-          deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*limit));
-        }
-      }
-      outcome.messages.push_back(std::move(line));
-    }
+    if (n <= 0) return false;
+    pending_.append(buffer, static_cast<std::size_t>(n));
+    break;
   }
-  ::close(fds[0]);
+  for (std::size_t eol; (eol = pending_.find('\n')) != std::string::npos;) {
+    std::string line = pending_.substr(0, eol);
+    pending_.erase(0, eol + 1);
+    if (on_message_) {
+      if (auto limit = on_message_(line)) {
+        deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(*limit));
+      }
+    }
+    messages_.push_back(std::move(line));
+  }
+  return true;
+}
 
+WorkerOutcome WorkerProcess::finish(bool timed_out) {
+  finished_ = true;
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
   int status = 0;
   if (!timed_out) {
     // The pipe closed: the child is exiting. Wait for it, but not beyond the deadline.
     while (true) {
-      const pid_t done = ::waitpid(pid, &status, WNOHANG);
-      if (done == pid) break;
-      if (Clock::now() > deadline) {
+      const pid_t done = ::waitpid(pid_, &status, WNOHANG);
+      if (done == pid_) break;
+      if (Clock::now() > deadline_) {
         timed_out = true;
         break;
       }
       ::usleep(1000);
     }
   }
+  WorkerOutcome outcome;
   if (timed_out) {
-    ::kill(pid, SIGKILL);
-    ::waitpid(pid, &status, 0);
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, &status, 0);
     outcome.kind = WorkerOutcome::Kind::timed_out;
   } else if (WIFSIGNALED(status)) {
     outcome.kind = WorkerOutcome::Kind::crashed;
@@ -181,8 +185,25 @@ WorkerOutcome run_in_worker(const std::function<void(WorkerChannel&)>& work, dou
     outcome.kind = WorkerOutcome::Kind::exited;
     outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
-  outcome.wall_time_s = seconds_since(start);
+  outcome.messages = std::move(messages_);
+  outcome.wall_time_s = seconds_since(start_);
   return outcome;
+}
+
+WorkerOutcome run_in_worker(const std::function<void(WorkerChannel&)>& work, double time_limit_s,
+                            const std::function<std::optional<double>(const std::string&)>& on_message,
+                            bool isolate) {
+  if (!isolate) return run_in_process(work, on_message);
+  WorkerProcess worker(work, time_limit_s, on_message);
+  while (true) {
+    const double remaining_ms =
+        std::chrono::duration<double, std::milli>(worker.deadline() - Clock::now()).count();
+    if (remaining_ms <= 0) return worker.finish(true);
+    pollfd p{worker.fd(), POLLIN, 0};
+    const int ready = ::poll(&p, 1, static_cast<int>(std::min(remaining_ms + 1.0, 1e9)));
+    if (ready <= 0) continue;  // EINTR or the deadline: re-check it
+    if (!worker.read()) return worker.finish(false);
+  }
 }
 
 }  // namespace graspbench

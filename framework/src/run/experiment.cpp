@@ -1,6 +1,7 @@
 #include <graspbench/config.hpp>
 #include <graspbench/experiment.hpp>
 #include <graspbench/gripper.hpp>
+#include <graspbench/pipeline.hpp>
 #include <graspbench/safe_io.hpp>
 
 #include <set>
@@ -29,7 +30,7 @@ StageConfig parse_stage(const ConfigMap& map, const std::string& role, PluginKin
   stage.plugin = map.get_string("plugin");
   const PluginInfo* info = nullptr;
   try {
-    info = &registry.info(stage.plugin);
+    info = &registry.info(stage.plugin, kind);
   } catch (const Error& e) {
     throw map.error("plugin", e.what());
   }
@@ -103,14 +104,7 @@ std::vector<SceneEntry> parse_scenes(const ConfigMap& root) {
       entry.label = map.get_string("label", "");
       map.finish();
     }
-    if (entry.label.empty()) {
-      entry.label = entry.file.stem().string();
-      if (entry.object_file) {
-        // objects/<name>/object.yaml -> <name>; a bare mesh file -> its stem.
-        const fs::path& o = *entry.object_file;
-        entry.label += "/" + (o.stem() == "object" ? o.parent_path().filename().string() : o.stem().string());
-      }
-    }
+    if (entry.label.empty()) entry.label = default_scene_label(entry.file, entry.object_file);
     if (!labels.insert(entry.label).second) {
       throw ConfigError(root.file(), yaml_line(list[i]), key, entry.label,
                         "duplicate scene label; give one entry a distinct `label:`");
@@ -155,6 +149,7 @@ Experiment load_experiment(const fs::path& file, const Registry& registry) {
   e.description = root.get_string("description", "");
   e.seed = static_cast<std::uint64_t>(root.get_int("seed", 0, 0, std::nullopt));
   e.trials = static_cast<int>(root.get_int("trials", 1, 1, 1000000));
+  e.artifacts = root.get_bool("artifacts", false);
   e.scenes = parse_scenes(root);
 
   double stage_time_limit_s = 60.0;

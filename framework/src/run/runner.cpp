@@ -3,12 +3,16 @@
 #include <graspbench/config.hpp>
 #include <graspbench/safe_io.hpp>
 
+#include <poll.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <deque>
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <thread>
 
 namespace graspbench {
 
@@ -17,35 +21,18 @@ using detail::json;
 
 namespace detail {
 
-namespace {
-/// Creates a stage's plugin; a factory that refuses its parameters is a ConfigError at the stage.
-template <class Interface>
-std::shared_ptr<Interface> create_stage(const Experiment& e, const Registry& registry, const StageConfig& stage) {
-  try {
-    return registry.create<Interface>(stage.plugin, stage.params);
-  } catch (const ConfigError&) {
-    throw;
-  } catch (const Error& error) {
-    throw ConfigError(e.file, stage.line, stage.key_path + ".params", "", error.what());
-  }
-}
-}  // namespace
+std::string unit_scene_label(const TrialUnit& unit) { return unit.scene ? unit.scene->label : "-"; }
 
-PipelinePlugins create_plugins(const Experiment& e, const Registry& registry) {
-  PipelinePlugins p;
-  p.sensor = create_stage<Sensor>(e, registry, *e.sensor);
-  if (e.segmenter) p.segmenter = create_stage<Segmenter>(e, registry, *e.segmenter);
-  for (const auto& g : e.grasp) p.grasp.push_back(create_stage<GraspSynthesizer>(e, registry, g));
-  if (e.robot) p.robot = create_stage<RobotBackend>(e, registry, *e.robot);
-  if (e.planner) p.planner = create_stage<MotionPlanner>(e, registry, *e.planner);
-  for (const auto& c : e.checkers) p.checkers.push_back(create_stage<GraspChecker>(e, registry, c));
-  return p;
+TrialId trial_id(const TrialUnit& unit, std::uint64_t seed) {
+  TrialId id;
+  id.seed = seed;
+  id.scene_label = unit_scene_label(unit);
+  id.trial = unit.trial;
+  return id;
 }
 
-std::string unit_scene_label(const Unit& unit) { return unit.scene ? unit.scene->label : "-"; }
-
-std::string unit_synthesizer_label(const Experiment& e, const Unit& unit) {
-  return unit.grasp_index >= 0 ? e.grasp[unit.grasp_index].label : "-";
+std::string synthesizer_label(const Experiment& e, int g) {
+  return g >= 0 ? e.grasp[static_cast<std::size_t>(g)].label : "-";
 }
 
 std::string record_key(const std::string& scene, int trial, const std::string& synthesizer) {
@@ -118,11 +105,11 @@ void check_resume_matches(const fs::path& file, const std::vector<json>& records
   for (const auto& r : records) {
     const std::string name = r.value("experiment", experiment);
     if (name != experiment) {
-      throw Error(file.string() + " holds records of experiment '" + name + "', not '" + experiment +
+      throw ResumeMismatchError(file.string() + " holds records of experiment '" + name + "', not '" + experiment +
                   "': resume only into a folder of the same experiment (or use another --out)");
     }
     if (r.contains("seed") && !(r["seed"].is_number_unsigned() && r["seed"].get<std::uint64_t>() == seed)) {
-      throw Error(file.string() + " was recorded with seed " + r["seed"].dump() + ", this run uses seed " +
+      throw ResumeMismatchError(file.string() + " was recorded with seed " + r["seed"].dump() + ", this run uses seed " +
                   std::to_string(seed) + ": resume with the same seed, or use another --out or --overwrite");
     }
   }
@@ -155,33 +142,6 @@ void Progress::finish() {
   if (!quiet_ && tty_) std::cerr << '\n';
 }
 
-}  // namespace detail
-
-namespace {
-
-std::vector<detail::Unit> plan_units(const Experiment& e, int trials, const std::vector<SceneFile>& scene_files) {
-  std::vector<detail::Unit> units;
-  const int scene_count = e.scenes.empty() ? 1 : static_cast<int>(e.scenes.size());
-  const int grasp_count = e.grasp.empty() ? 1 : static_cast<int>(e.grasp.size());
-  for (int s = 0; s < scene_count; ++s) {
-    for (int t = 0; t < trials; ++t) {
-      for (int g = 0; g < grasp_count; ++g) {
-        detail::Unit unit;
-        if (!e.scenes.empty()) {
-          unit.scene = &e.scenes[s];
-          unit.scene_file = &scene_files[s];
-        }
-        unit.trial = t;
-        unit.grasp_index = e.grasp.empty() ? -1 : g;
-        units.push_back(unit);
-      }
-    }
-  }
-  return units;
-}
-
-/// The record the host writes when the worker died or overran: what the worker reported so far,
-/// marked with the stage that was running.
 json failure_record(const json& partial, const std::string& stage, const std::string& status,
                     const std::string& message) {
   json record = partial;
@@ -192,56 +152,61 @@ json failure_record(const json& partial, const std::string& stage, const std::st
   return record;
 }
 
+}  // namespace detail
+
+namespace {
+
+/// The trials to run, in order; on --resume only those with a missing record, and in each only
+/// the missing synthesisers.
+std::vector<detail::TrialUnit> plan_trials(const Experiment& e, int trials, const std::vector<SceneFile>& scene_files,
+                                           const std::set<std::string>& done, int* skipped) {
+  std::vector<detail::TrialUnit> units;
+  const int scene_count = e.scenes.empty() ? 1 : static_cast<int>(e.scenes.size());
+  for (int s = 0; s < scene_count; ++s) {
+    for (int t = 0; t < trials; ++t) {
+      detail::TrialUnit unit;
+      if (!e.scenes.empty()) {
+        unit.scene = &e.scenes[static_cast<std::size_t>(s)];
+        unit.scene_file = &scene_files[static_cast<std::size_t>(s)];
+      }
+      unit.trial = t;
+      const int grasp_count = static_cast<int>(e.grasp.size());
+      bool missing = false;
+      for (int g = (grasp_count == 0 ? -1 : 0); g < std::max(grasp_count, 0); ++g) {
+        if (done.count(detail::record_key(detail::unit_scene_label(unit), t, detail::synthesizer_label(e, g)))) {
+          ++*skipped;
+          continue;
+        }
+        missing = true;
+        if (g >= 0) unit.grasp_indices.push_back(g);
+      }
+      if (missing) units.push_back(unit);
+    }
+  }
+  return units;
+}
+
 /// The limit before the worker's first stage message (it sends one as soon as it starts, so this
 /// only bounds a worker that hangs before running anything).
 constexpr double kWorkerStartLimit_s = 120.0;
 
-json run_one(const Experiment& e, std::uint64_t seed, const detail::PipelinePlugins& plugins,
-             const detail::Unit& unit, bool isolate) {
-  json partial = {{"experiment", e.name},
-                  {"scene", detail::unit_scene_label(unit)},
-                  {"trial", unit.trial},
-                  {"synthesizer", detail::unit_synthesizer_label(e, unit)},
-                  {"seed", seed}};
+/// One trial's worker as the host sees it: the stage running, the record so far, and which
+/// synthesisers still owe a record (written as failures if the worker dies or overruns).
+struct ActiveTrial {
+  const detail::TrialUnit* unit = nullptr;
+  std::set<std::string> owed;
   std::string stage = "start";
-  double stage_limit_s = e.sensor->time_limit_s;
-  json record;
-  auto on_message = [&](const std::string& line) -> std::optional<double> {
-    json message;
-    try {
-      message = json::parse(line);
-    } catch (const json::exception&) {
-      return std::nullopt;  // "worker-exception: ..." lines are handled after the worker ends
-    }
-    if (message.value("type", "") == "stage") {
-      stage = message.value("stage", "?");
-      partial = message["partial"];
-      stage_limit_s = message.value("limit_s", 60.0);
-      return stage_limit_s;
-    }
-    if (message.value("type", "") == "record") record = message["record"];
-    return std::nullopt;
-  };
-  const WorkerOutcome outcome = run_in_worker(
-      [&](WorkerChannel& channel) { detail::run_unit(e, seed, plugins, unit, channel); }, kWorkerStartLimit_s,
-      on_message, isolate);
-  if (outcome.kind == WorkerOutcome::Kind::crashed) {
-    return failure_record(partial, stage, "crash", "worker died with " + signal_name(outcome.signal) + " during stage " + stage);
-  }
-  if (outcome.kind == WorkerOutcome::Kind::timed_out) {
-    char text[128];
-    std::snprintf(text, sizeof text, "stage %s exceeded its time limit of %.3g s", stage.c_str(), stage_limit_s);
-    return failure_record(partial, stage, "timeout", text);
-  }
-  if (record.is_null()) {
-    std::string why = "worker ended without a record";
-    if (!outcome.messages.empty() && outcome.messages.back().rfind("worker-exception: ", 0) == 0) {
-      why = outcome.messages.back().substr(18);
-    }
-    return failure_record(partial, stage, "error", why);
-  }
-  record["wall_time_s"] = outcome.wall_time_s;
-  return record;
+  double stage_limit_s = 0;
+  json partial;                      // perception so far (no synthesiser)
+  std::string child;                 // synthesiser running in a child, if any
+  json child_partial;
+  std::vector<json> records;         // arrived, not yet written
+  std::unique_ptr<WorkerProcess> process;
+};
+
+bool is_failure(const json& record) {
+  const std::string status = record.value("status", "");
+  return status == "error" || status == "crash" || status == "timeout";
 }
 
 void make_output_folder(const fs::path& dir) {
@@ -249,11 +214,6 @@ void make_output_folder(const fs::path& dir) {
   fs::create_directories(dir, ec);
   if (ec) throw IoError(dir.string() + ": creating the output folder failed: " + ec.message());
   if (!fs::is_directory(dir, ec)) throw Error(dir.string() + ": the output path exists and is not a folder");
-}
-
-bool is_failure(const json& record) {
-  const std::string status = record.value("status", "");
-  return status == "error" || status == "crash" || status == "timeout";
 }
 
 void prepare_output(const fs::path& results, const RunOptions& options) {
@@ -267,11 +227,186 @@ void prepare_output(const fs::path& results, const RunOptions& options) {
   }
 }
 
+/// Runs the trials in up to `jobs` workers at once and hands every record to `write` as it
+/// arrives (from the host's single thread: records are written whole, one line each).
+class TrialScheduler {
+ public:
+  TrialScheduler(const Experiment& e, std::uint64_t seed, const PipelinePlugins& plugins, bool isolate,
+                 fs::path artifacts_root, std::function<void(const json&)> write)
+      : e_(e), seed_(seed), plugins_(plugins), isolate_(isolate), artifacts_root_(std::move(artifacts_root)),
+        write_(std::move(write)) {}
+
+  void run(const std::vector<detail::TrialUnit>& units, int jobs) {
+    if (!isolate_) {
+      for (const auto& unit : units) run_in_process(unit);
+      return;
+    }
+    std::deque<const detail::TrialUnit*> pending;
+    for (const auto& u : units) pending.push_back(&u);
+    std::vector<std::unique_ptr<ActiveTrial>> active;
+    while (!pending.empty() || !active.empty()) {
+      while (!pending.empty() && static_cast<int>(active.size()) < jobs) {
+        active.push_back(start(*pending.front()));
+        pending.pop_front();
+      }
+      wait_and_read(active);
+    }
+  }
+
+ private:
+  std::unique_ptr<ActiveTrial> start(const detail::TrialUnit& unit) {
+    auto t = std::make_unique<ActiveTrial>();
+    t->unit = &unit;
+    t->stage_limit_s = kWorkerStartLimit_s;
+    const TrialId id = detail::trial_id(unit, seed_);
+    t->partial = TrialRecord(e_.name, id, "-").json();
+    for (int g : unit.grasp_indices) t->owed.insert(detail::synthesizer_label(e_, g));
+    if (unit.grasp_indices.empty()) t->owed.insert("-");
+    ActiveTrial* raw = t.get();
+    t->process = std::make_unique<WorkerProcess>(
+        [this, &unit](WorkerChannel& channel) { detail::run_trial(e_, seed_, plugins_, unit, true, artifacts_root_, channel); },
+        kWorkerStartLimit_s, [this, raw](const std::string& line) { return on_message(*raw, line); });
+    return t;
+  }
+
+  std::optional<double> on_message(ActiveTrial& t, const std::string& line) {
+    json m;
+    try {
+      m = json::parse(line);
+    } catch (const json::exception&) {
+      return std::nullopt;
+    }
+    const std::string type = m.value("type", "");
+    if (type == "stage") {
+      t.stage = m.value("stage", "?");
+      t.stage_limit_s = m.value("limit_s", 60.0);
+      if (m.contains("synthesizer")) {
+        t.child = m["synthesizer"].get<std::string>();
+        t.child_partial = m["partial"];
+      } else {
+        t.partial = m["partial"];
+      }
+      return t.stage_limit_s;
+    }
+    if (type == "record") {
+      const json& r = m["record"];
+      t.owed.erase(r.value("synthesizer", "-"));
+      t.child.clear();
+      write_(r);
+    }
+    return std::nullopt;
+  }
+
+  void wait_and_read(std::vector<std::unique_ptr<ActiveTrial>>& active) {
+    std::vector<pollfd> fds;
+    auto earliest = active.front()->process->deadline();
+    for (const auto& t : active) {
+      fds.push_back({t->process->fd(), POLLIN, 0});
+      earliest = std::min(earliest, t->process->deadline());
+    }
+    const double wait_ms = std::chrono::duration<double, std::milli>(earliest - WorkerProcess::Clock::now()).count();
+    const int ready = ::poll(fds.data(), fds.size(), static_cast<int>(std::clamp(wait_ms + 1.0, 0.0, 1e9)));
+    std::vector<std::unique_ptr<ActiveTrial>> still;
+    for (std::size_t i = 0; i < active.size(); ++i) {
+      ActiveTrial& t = *active[i];
+      bool ended = false, timed_out = false;
+      if (ready > 0 && (fds[i].revents & (POLLIN | POLLHUP | POLLERR))) ended = !t.process->read();
+      if (!ended && WorkerProcess::Clock::now() > t.process->deadline()) ended = timed_out = true;
+      if (!ended) {
+        still.push_back(std::move(active[i]));
+        continue;
+      }
+      settle(t, t.process->finish(timed_out));
+    }
+    active = std::move(still);
+  }
+
+  /// After the worker ended: every synthesiser still owed a record gets a failure record.
+  void settle(ActiveTrial& t, const WorkerOutcome& outcome) {
+    std::string status = "error", why = "worker ended without a record";
+    if (outcome.kind == WorkerOutcome::Kind::crashed) {
+      status = "crash";
+      why = "worker died with " + signal_name(outcome.signal) + " during stage " + t.stage;
+    } else if (outcome.kind == WorkerOutcome::Kind::timed_out) {
+      status = "timeout";
+      char text[128];
+      std::snprintf(text, sizeof text, "stage %s exceeded its time limit of %.3g s", t.stage.c_str(), t.stage_limit_s);
+      why = text;
+    } else if (!outcome.messages.empty() && outcome.messages.back().rfind("worker-exception: ", 0) == 0) {
+      why = outcome.messages.back().substr(18);
+    }
+    for (const std::string& label : std::set<std::string>(t.owed)) {
+      json partial = label == t.child ? t.child_partial : t.partial;
+      partial["synthesizer"] = label;
+      json r = detail::failure_record(partial, t.stage, status, why);
+      r["wall_time_s"] = outcome.wall_time_s;
+      write_(r);
+    }
+  }
+
+  void run_in_process(const detail::TrialUnit& unit) {
+    ActiveTrial t;
+    t.unit = &unit;
+    for (int g : unit.grasp_indices) t.owed.insert(detail::synthesizer_label(e_, g));
+    if (unit.grasp_indices.empty()) t.owed.insert("-");
+    const WorkerOutcome outcome = run_in_worker(
+        [&](WorkerChannel& channel) { detail::run_trial(e_, seed_, plugins_, unit, false, artifacts_root_, channel); }, 0.0,
+        [&](const std::string& line) { return on_message(t, line); }, false);
+    settle(t, outcome);
+  }
+
+  const Experiment& e_;
+  std::uint64_t seed_;
+  const PipelinePlugins& plugins_;
+  bool isolate_;
+  fs::path artifacts_root_;
+  std::function<void(const json&)> write_;
+};
+
+/// --resume on a folder whose records came from another experiment (or seed, or version) would
+/// mix results: refuse, naming every part that changed (exit 2 through ResumeMismatchError).
+void refuse_changed_experiment(const fs::path& dir, const fs::path& results, const ExperimentFingerprint& now) {
+  std::error_code ec;
+  if (!fs::exists(results, ec)) return;
+  ExperimentFingerprint before;
+  try {
+    const Json info = load_run_info(dir);
+    for (const auto& [key, value] : info["parts"].items()) before.parts[key] = value.get<std::string>();
+  } catch (const Error&) {
+    throw ResumeMismatchError(dir.string() + ": --resume needs experiment_hash.json, which this folder lacks "
+                                             "(written by an older graspbench?); use --overwrite or another --out");
+  }
+  const std::vector<std::string> changed = now.differences(before);
+  if (changed.empty()) return;
+  std::string text = dir.string() + ": --resume refused: the experiment differs from the one that wrote these records:";
+  for (const auto& c : changed) text += "\n  " + c;
+  throw ResumeMismatchError(text + "\nuse --overwrite to start again, or another --out");
+}
+
+void write_run_info(const fs::path& dir, const Experiment& e, const ExperimentFingerprint& print) {
+  json parts = json::object();
+  for (const auto& [key, value] : print.parts) parts[key] = value;
+  const json info = {{"experiment_file", fs::absolute(e.file).lexically_normal().string()},
+                     {"hash", print.hash()},
+                     {"parts", parts}};
+  write_file_atomic(dir / "experiment_hash.json", json_pretty(info) + "\n");
+}
+
+int trial_count(const Experiment& e, int trials) {
+  return (e.scenes.empty() ? 1 : static_cast<int>(e.scenes.size())) * trials *
+         (e.grasp.empty() ? 1 : static_cast<int>(e.grasp.size()));
+}
+
 }  // namespace
+
+int default_jobs() {
+  const unsigned cores = std::thread::hardware_concurrency();
+  return cores == 0 ? 1 : static_cast<int>(cores);
+}
 
 void check_experiment(const Experiment& e, const Registry& registry) {
   for (const auto& s : e.scenes) SceneFile(s.file, s.object_file);
-  detail::create_plugins(e, registry);
+  create_pipeline_plugins(e, registry);
 }
 
 RunSummary run_experiment(const Experiment& e, const Registry& registry, const RunOptions& options) {
@@ -284,7 +419,8 @@ RunSummary run_experiment(const Experiment& e, const Registry& registry, const R
   // Everything that can fail on configuration fails here, before a single record is written.
   std::vector<SceneFile> scene_files;
   for (const auto& s : e.scenes) scene_files.emplace_back(s.file, s.object_file);
-  const detail::PipelinePlugins plugins = detail::create_plugins(e, registry);
+  const PipelinePlugins plugins = create_pipeline_plugins(e, registry);
+  const ExperimentFingerprint print = fingerprint(e, seed);
   make_output_folder(dir);
   const FolderLock lock(dir);  // held until the summaries are written
   prepare_output(summary.results_file, options);
@@ -292,28 +428,35 @@ RunSummary run_experiment(const Experiment& e, const Registry& registry, const R
   std::set<std::string> done;
   if (options.resume) {
     const auto records = detail::read_results(summary.results_file, true);
+    // The records' own experiment name and seed first (the plainest message), then the
+    // fingerprint of everything else, naming each part that changed.
     detail::check_resume_matches(summary.results_file, records, e.name, seed);
+    if (!records.empty()) refuse_changed_experiment(dir, summary.results_file, print);
     for (const auto& r : records) done.insert(detail::record_key(r));
   }
+  write_run_info(dir, e, print);
   write_file_atomic(dir / "experiment.yaml", read_input_file(e.file, "experiment file", std::uintmax_t(1) << 26));
-  const auto units = plan_units(e, trials, scene_files);
-  detail::Progress progress(static_cast<int>(units.size()), options.quiet);
+  const std::string hash = print.hash();
+
+  const auto units = plan_trials(e, trials, scene_files, done, &summary.records_skipped);
+  detail::Progress progress(trial_count(e, trials), options.quiet);
+  progress.skip(summary.records_skipped);
   AppendFile out(summary.results_file);
-  for (const auto& unit : units) {
-    const std::string key = detail::record_key(detail::unit_scene_label(unit), unit.trial,
-                                               detail::unit_synthesizer_label(e, unit));
-    if (done.count(key)) {
-      ++summary.records_skipped;
-      progress.skip(1);
-      continue;
-    }
-    const json record = run_one(e, seed, plugins, unit, options.isolate);
-    out.append(json_line(record) + '\n');  // one write per record: survives a crash of the host itself
-    ++summary.records_written;
-    if (is_failure(record)) ++summary.failed;
-    progress.done(detail::unit_scene_label(unit) + " #" + std::to_string(unit.trial) + " " +
-                  detail::unit_synthesizer_label(e, unit) + ": " + record.value("status", "?"));
-  }
+  TrialScheduler scheduler(e, seed, plugins, options.isolate, e.artifacts ? dir / "records" : fs::path(),
+                           [&](const json& written) {
+                             json record = written;
+                             record["id"] = record_id(record.value("scene", "-"), record.value("trial", -1),
+                                                      record.value("synthesizer", "-"));
+                             record["experiment_hash"] = hash;
+                             // One write per record: survives a crash of the host itself.
+                             out.append(json_line(record) + '\n');
+                             ++summary.records_written;
+                             if (is_failure(record)) ++summary.failed;
+                             progress.done(record.value("scene", "-") + " #" +
+                                           std::to_string(record.value("trial", -1)) + " " +
+                                           record.value("synthesizer", "-") + ": " + record.value("status", "?"));
+                           });
+  scheduler.run(units, std::max(1, options.jobs.value_or(default_jobs())));
   progress.finish();
   out.sync();
   // With --resume, failures recorded by an earlier run count too.

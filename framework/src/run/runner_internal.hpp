@@ -1,12 +1,8 @@
 #pragma once
-// Private pieces of the runner: the work of one unit (trial × synthesiser), records, progress.
+// Private pieces of the runner: the work of one trial in its worker, records, progress.
 
-#include <graspbench/grasp_checker.hpp>
-#include <graspbench/grasp_synthesizer.hpp>
-#include <graspbench/json_io.hpp>
-#include <graspbench/motion_planner.hpp>
+#include <graspbench/pipeline.hpp>
 #include <graspbench/runner.hpp>
-#include <graspbench/scene.hpp>
 #include <graspbench/worker.hpp>
 
 #include <chrono>
@@ -19,36 +15,38 @@ namespace graspbench::detail {
 
 using json = Json;
 
-/// The plugin objects of an experiment, created once in the host before any worker forks.
-struct PipelinePlugins {
-  std::shared_ptr<Sensor> sensor;
-  std::shared_ptr<Segmenter> segmenter;
-  std::vector<std::shared_ptr<GraspSynthesizer>> grasp;  // parallel to Experiment::grasp
-  std::shared_ptr<RobotBackend> robot;
-  std::shared_ptr<MotionPlanner> planner;
-  std::vector<std::shared_ptr<GraspChecker>> checkers;  // parallel to Experiment::checkers
-};
-
-PipelinePlugins create_plugins(const Experiment& experiment, const Registry& registry);
-
-/// One unit of work: trial `trial` of scene `scene` (may be null) with synthesiser `grasp_index`
-/// (-1 when the experiment has no grasp stage).
-struct Unit {
+/// One unit of work: trial `trial` of scene `scene` (may be null), running the grasp stages
+/// `grasp_indices` (empty when the experiment has none; on --resume only the missing ones).
+struct TrialUnit {
   const SceneEntry* scene = nullptr;
   const SceneFile* scene_file = nullptr;
   int trial = 0;
-  int grasp_index = -1;
+  std::vector<int> grasp_indices;
 };
 
-std::string unit_scene_label(const Unit& unit);
-std::string unit_synthesizer_label(const Experiment& experiment, const Unit& unit);
+std::string unit_scene_label(const TrialUnit& unit);
+TrialId trial_id(const TrialUnit& unit, std::uint64_t seed);
+/// The synthesiser label of grasp stage `g` ("-" for -1).
+std::string synthesizer_label(const Experiment& experiment, int g);
 /// (scene, trial, synthesiser): what --resume matches on.
 std::string record_key(const std::string& scene, int trial, const std::string& synthesizer);
 std::string record_key(const json& record);
 
-/// Runs the unit's stages and sends "stage" messages before each and one "record" at the end.
-void run_unit(const Experiment& experiment, std::uint64_t seed, const PipelinePlugins& plugins, const Unit& unit,
-              WorkerChannel& channel);
+/// How much later than a synthesiser child's own limit the host kills the whole trial worker:
+/// the worker enforces the child's limit itself and reports the timeout.
+constexpr double kChildLimitSlack_s = 5.0;
+
+/// The worker of one trial: perception once, then each grasp stage in its own forked child
+/// (crash isolation), sending "stage" messages before each stage and one "record" per
+/// synthesiser. Messages carry "synthesizer" when they come from a child.
+/// `artifacts_root`, when set, receives records/<id>/ per record (experiment `artifacts: true`).
+void run_trial(const Experiment& experiment, std::uint64_t seed, const PipelinePlugins& plugins, const TrialUnit& unit,
+               bool isolate, const std::filesystem::path& artifacts_root, WorkerChannel& channel);
+
+/// The record the host writes when a worker died or overran: what it had reported so far,
+/// marked with the stage that was running.
+json failure_record(const json& partial, const std::string& stage, const std::string& status,
+                    const std::string& message);
 
 /// Reads results.jsonl; drops a torn last line (a crash mid-write) by rewriting the file.
 /// A corrupt line before the last is an Error naming its line number.

@@ -1,248 +1,107 @@
-// The work of one unit (trial × synthesiser), run inside a worker process.
+// The worker of one trial: perception once, each synthesiser in its own forked child.
 #include "run/runner_internal.hpp"
 
-#include <graspbench/grasp_execution.hpp>
-#include <graspbench/rng.hpp>
+#include <cstdio>
 
 namespace graspbench::detail {
 
 namespace {
-using Clock = std::chrono::steady_clock;
 
-double elapsed_s(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-/// Builds the record stage by stage and tells the host which stage runs, so the host can enforce
-/// that stage's time limit and, if the worker dies, still write what was learnt so far.
-class RecordBuilder {
- public:
-  RecordBuilder(WorkerChannel& channel, json record) : channel_(channel), record_(std::move(record)) {}
-
-  void begin(const std::string& stage, double limit_s) {
-    channel_.send(json_line(json{{"type", "stage"}, {"stage", stage}, {"limit_s", limit_s}, {"partial", record_}}));
-  }
-  /// Records a stage; returns false (and marks the record) when the stage did not succeed.
-  bool end(const std::string& stage, Status status, const std::string& message, double time_s, json details) {
-    details["status"] = to_string(status);
-    details["time_s"] = time_s;
-    if (!message.empty()) details["message"] = message;
-    record_["stages"][stage] = std::move(details);
-    if (status == Status::ok) return true;
-    record_["status"] = to_string(status);
-    record_["failed_stage"] = stage;
-    record_["message"] = message;
-    return false;
-  }
-  json& record() { return record_; }
-  void send() { channel_.send(json_line(json{{"type", "record"}, {"record", record_}})); }
-
- private:
-  WorkerChannel& channel_;
-  json record_;
-};
-
-/// Calls a plugin method; an exception becomes Status::error with its message.
-template <class Result, class Call>
-Result guarded(Call&& call) {
-  try {
-    return call();
-  } catch (const std::exception& e) {
-    Result r;
-    r.status = Status::error;
-    r.message = std::string("plugin threw: ") + e.what();
-    return r;
-  }
+/// Messages of a worker (or of a child, tagged with its synthesiser) to the host.
+TrialRecord::Listener stage_sender(WorkerChannel& channel, const std::string& synthesizer, double slack_s) {
+  return [&channel, synthesizer, slack_s](const std::string& stage, double limit_s, const Json& partial) {
+    json m = {{"type", "stage"}, {"stage", stage}, {"limit_s", limit_s + slack_s}, {"partial", partial}};
+    if (!synthesizer.empty()) m["synthesizer"] = synthesizer;
+    channel.send(m.dump());
+  };
 }
 
-json grasp_to_json(const Grasp& grasp) {
-  json g = pose_to_json(grasp.T_world_grasp);
-  const Eigen::Vector3d a = grasp.approach_axis_world(), c = grasp.closing_axis_world();
-  g["approach_axis_world"] = vector_to_json(a);
-  g["closing_axis_world"] = vector_to_json(c);
-  g["score"] = json_number(grasp.score);
-  g["opening_width_m"] = json_number(grasp.opening_width_m);
-  g["metrics"] = grasp.metrics;
-  return g;
+void send_record(WorkerChannel& channel, const json& record, double wall_time_s) {
+  json r = record;
+  r["wall_time_s"] = wall_time_s;
+  channel.send(json{{"type", "record"}, {"record", r}}.dump());
 }
 
-struct UnitInputs {
-  std::optional<Scene> scene;
-  SensorFrame frame;
-  Segmentation segmentation;  // the whole frame as the object when there is no segmenter
-};
-
-bool run_perception(const Experiment& e, std::uint64_t seed, const PipelinePlugins& plugins, const Unit& unit,
-                    RecordBuilder& out, UnitInputs* in) {
-  const std::string at = "@" + unit_scene_label(unit);
-  if (unit.scene_file) {
-    // Sampling a scene is part of producing the sensor's input, so it shares the sensor's limit.
-    out.begin("scene", e.sensor->time_limit_s);
-    Rng rng = make_rng(seed, unit.trial, "scene" + at);
-    const auto start = Clock::now();
+/// Grasp stage `g` in a forked child of the trial's worker. The child inherits the perception
+/// result (the same cloud for every synthesiser, by construction) and the plugins' state.
+void run_child(const Experiment& e, const PipelinePlugins& plugins, int g, const Perception& perception,
+               const TrialRecord& perception_record, const TrialId& id, double perception_s, bool isolate,
+               const std::filesystem::path& artifacts_root, WorkerChannel& channel) {
+  const std::string label = synthesizer_label(e, g);
+  json partial = perception_record.json();
+  partial["synthesizer"] = label;
+  std::string stage = "grasp";
+  double limit_s = e.grasp[g].time_limit_s;
+  json record;
+  auto on_message = [&](const std::string& line) -> std::optional<double> {
+    json m;
     try {
-      in->scene = unit.scene_file->sample(rng);
-    } catch (const std::exception& ex) {
-      return out.end("scene", Status::error, ex.what(), elapsed_s(start), json::object());
+      m = json::parse(line);
+    } catch (const json::exception&) {
+      return std::nullopt;  // "worker-exception: ..." lines are handled after the child ends
     }
-    out.end("scene", Status::ok, "", elapsed_s(start), json::object());
-  }
-
-  out.begin("sensor", e.sensor->time_limit_s);
-  SensorRequest request;
-  request.scene = in->scene ? &*in->scene : nullptr;
-  Rng sensor_rng = make_rng(seed, unit.trial, "sensor" + at);
-  auto start = Clock::now();
-  in->frame = guarded<SensorFrame>([&] { return plugins.sensor->capture(request, sensor_rng); });
-  const json sensor_details = {{"points", in->frame.cloud_camera.count_finite()},
-                               {"diagnostics", diagnostics_to_json(in->frame.diagnostics)}};
-  if (!out.end("sensor", in->frame.status, in->frame.message, elapsed_s(start), sensor_details)) return false;
-  out.record()["cloud_points"] = in->frame.cloud_camera.count_finite();
-
-  if (!plugins.segmenter) {
-    in->segmentation.object_cloud_camera = in->frame.cloud_camera;
-    out.record()["object_points"] = in->frame.cloud_camera.count_finite();
-    return true;
-  }
-  out.begin("segmenter", e.segmenter->time_limit_s);
-  Rng segmenter_rng = make_rng(seed, unit.trial, "segmenter" + at);
-  start = Clock::now();
-  in->segmentation = guarded<Segmentation>([&] { return plugins.segmenter->segment(in->frame, segmenter_rng); });
-  const json segmenter_details = {{"points", in->segmentation.object_cloud_camera.size()},
-                                  {"clusters", in->segmentation.cluster_count},
-                                  {"has_table_plane", in->segmentation.has_table_plane},
-                                  {"diagnostics", diagnostics_to_json(in->segmentation.diagnostics)}};
-  const bool ok = out.end("segmenter", in->segmentation.status, in->segmentation.message, elapsed_s(start),
-                          segmenter_details);
-  out.record()["object_points"] = in->segmentation.object_cloud_camera.size();
-  return ok;
-}
-
-bool run_execution(const Experiment& e, std::uint64_t seed, const PipelinePlugins& plugins, const Unit& unit,
-                   const StageConfig& grasp_stage, const Grasp& grasp, const Scene& scene, RecordBuilder& out) {
-  const std::string stage = "execution";
-  out.begin(stage, e.planner->time_limit_s);
-  Rng rng = make_rng(seed, unit.trial, "execution:" + grasp_stage.label + "@" + unit_scene_label(unit));
-  const auto start = Clock::now();
-  try {
-    plugins.robot->set_scene(scene);
-    plugins.robot->mount_gripper(*grasp_stage.gripper);
-    GraspExecutionOptions options;
-    options.pregrasp_offset_m = e.pregrasp_offset_m;
-    options.time_limit_s = e.plan_time_limit_s;
-    const GraspExecutionOutcome outcome = execute_grasp(*plugins.robot, *plugins.planner, grasp, options, rng);
-    json details = {{"outcome", to_string(outcome.outcome)},
-                    {"ik_solutions", outcome.ik_solutions},
-                    {"plan_status", to_string(outcome.plan.status)},
-                    {"planning_time_s", outcome.plan.planning_time_s},
-                    {"simplification_time_s", outcome.plan.simplification_time_s},
-                    {"path_length_rad", outcome.plan.path_length_rad},
-                    {"diagnostics", diagnostics_to_json(outcome.diagnostics)}};
-    out.record()["execution_outcome"] = to_string(outcome.outcome);
-    // An unreachable grasp or a failed plan is an outcome of the trial, not a failure of the stage.
-    return out.end(stage, Status::ok, "", elapsed_s(start), details) && outcome.outcome == ExecutionOutcome::reached;
-  } catch (const std::exception& ex) {
-    return out.end(stage, Status::error, std::string("plugin threw: ") + ex.what(), elapsed_s(start),
-                   json::object());
-  }
-}
-
-json check_to_json(std::size_t rank, const CheckResult& r) {
-  return {{"rank", rank},
-          {"status", to_string(r.status)},
-          {"outcome", r.status == Status::ok ? to_string(r.outcome) : ""},
-          {"slip_m", r.slip_m},
-          {"contact_count", r.contact_count},
-          {"message", r.message},
-          {"diagnostics", diagnostics_to_json(r.diagnostics)}};
-}
-
-/// Checker `c` on the best grasps. The primary checker (index 0) keeps the record's historical
-/// fields (stages.checker, check_outcome, check_success); every checker's verdicts go to
-/// verdicts.<label>, so several judges can be compared on the same grasps.
-void run_checker(const Experiment& e, std::uint64_t seed, const PipelinePlugins& plugins, const Unit& unit,
-                 std::size_t c, const StageConfig& grasp_stage, const GraspResult& grasps, const Scene& scene,
-                 RecordBuilder& out) {
-  const StageConfig& config = e.checkers[c];
-  const std::string stage = c == 0 ? "checker" : "checker:" + config.label;
-  out.begin(stage, config.time_limit_s);
-  const std::string stream = c == 0 ? "checker:" + grasp_stage.label : "checker:" + grasp_stage.label + ":" + config.label;
-  Rng rng = make_rng(seed, unit.trial, stream + "@" + unit_scene_label(unit));
-  const auto start = Clock::now();
-  json checks = json::array();
-  Status status = Status::ok;
-  std::string message;
-  const std::size_t n = std::min<std::size_t>(grasps.grasps.size(), static_cast<std::size_t>(config.top_n));
-  for (std::size_t i = 0; i < n; ++i) {
-    CheckRequest request;
-    request.scene = &scene;
-    request.object_index = scene.target_object;
-    request.grasp = &grasps.grasps[i];
-    request.gripper = &*grasp_stage.gripper;
-    const CheckResult r = guarded<CheckResult>([&] { return plugins.checkers[c]->check(request, rng); });
-    checks.push_back(check_to_json(i, r));
-    if (r.status != Status::ok && status == Status::ok) {
-      status = r.status;
-      message = r.message;
+    if (m.value("type", "") == "stage") {
+      stage = m.value("stage", "?");
+      partial = m["partial"];
+      limit_s = m.value("limit_s", 60.0) - kChildLimitSlack_s;
+      channel.send(line);  // the host moves its (later) deadline along
+      return limit_s;
     }
+    if (m.value("type", "") == "record") record = m["record"];
+    return std::nullopt;
+  };
+  const WorkerOutcome outcome = run_in_worker(
+      [&](WorkerChannel& child) {
+        TrialRecord r(perception_record.json(), stage_sender(child, label, kChildLimitSlack_s));
+        r.json()["synthesizer"] = label;
+        SynthesiserOutputs outputs;
+        if (!artifacts_root.empty()) outputs.artifacts_dir = artifacts_root / record_id(id.scene_label, id.trial, label);
+        run_synthesiser(e, plugins, static_cast<std::size_t>(g), perception, id, r, outputs);
+        child.send(json{{"type", "record"}, {"record", r.json()}}.dump());
+      },
+      limit_s, on_message, isolate);
+  const double wall_s = perception_s + outcome.wall_time_s;
+  if (outcome.kind == WorkerOutcome::Kind::crashed) {
+    record = failure_record(partial, stage, "crash",
+                            "worker died with " + signal_name(outcome.signal) + " during stage " + stage);
+  } else if (outcome.kind == WorkerOutcome::Kind::timed_out) {
+    char text[128];
+    std::snprintf(text, sizeof text, "stage %s exceeded its time limit of %.3g s", stage.c_str(), limit_s);
+    record = failure_record(partial, stage, "timeout", text);
+  } else if (record.is_null()) {
+    std::string why = "worker ended without a record";
+    if (!outcome.messages.empty() && outcome.messages.back().rfind("worker-exception: ", 0) == 0) {
+      why = outcome.messages.back().substr(18);
+    }
+    record = failure_record(partial, stage, "error", why);
   }
-  json verdict = {{"plugin", config.plugin}, {"checks", checks}};
-  if (!checks.empty()) {
-    verdict["outcome"] = checks[0]["outcome"];
-    verdict["success"] = checks[0]["status"] == "ok" && checks[0]["outcome"] == "success";
-    verdict["slip_m"] = checks[0]["slip_m"];
-  }
-  out.record()["verdicts"][config.label] = verdict;
-  if (c == 0 && !checks.empty()) {
-    out.record()["check_outcome"] = verdict["outcome"];
-    out.record()["check_success"] = verdict["success"];
-  }
-  out.end(stage, status, message, elapsed_s(start), {{"checks", checks}});
+  send_record(channel, record, wall_s);
 }
 
 }  // namespace
 
-void run_unit(const Experiment& e, std::uint64_t seed, const PipelinePlugins& plugins, const Unit& unit,
-              WorkerChannel& channel) {
-  json record = {{"experiment", e.name},
-                 {"scene", unit_scene_label(unit)},
-                 {"trial", unit.trial},
-                 {"synthesizer", unit_synthesizer_label(e, unit)},
-                 {"seed", seed},
-                 {"status", "ok"},
-                 {"stages", json::object()}};
-  RecordBuilder out(channel, std::move(record));
-  UnitInputs in;
-  if (!run_perception(e, seed, plugins, unit, out, &in) || unit.grasp_index < 0) {
-    out.send();
+void run_trial(const Experiment& e, std::uint64_t seed, const PipelinePlugins& plugins, const TrialUnit& unit,
+               bool isolate, const std::filesystem::path& artifacts_root, WorkerChannel& channel) {
+  const auto start = std::chrono::steady_clock::now();
+  const TrialId id = trial_id(unit, seed);
+  TrialRecord record(e.name, id, "-", stage_sender(channel, "", 0.0));
+  Perception perception;
+  const bool perceived = perceive(plugins.sensor, plugins.segmenter, unit.scene_file, 0, id, record, &perception);
+  const double perception_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (unit.grasp_indices.empty()) {
+    send_record(channel, record.json(), perception_s);
     return;
   }
-  const StageConfig& stage = e.grasp[unit.grasp_index];
-  out.begin("grasp", stage.time_limit_s);
-  GraspRequest request;
-  request.object_cloud_camera = &in.segmentation.object_cloud_camera;
-  request.T_world_camera = in.frame.T_world_camera;
-  request.gripper = &*stage.gripper;
-  if (in.segmentation.has_table_plane) request.table_plane_camera = in.segmentation.table_plane_camera;
-  if (in.frame.cloud_camera.organized()) request.organized_cloud_camera = &in.frame.cloud_camera;
-  request.intrinsics = in.frame.intrinsics;
-  Rng rng = make_rng(seed, unit.trial, "grasp:" + stage.label + "@" + unit_scene_label(unit));
-  const auto start = Clock::now();
-  const GraspResult grasps =
-      guarded<GraspResult>([&] { return plugins.grasp[unit.grasp_index]->synthesize(request, rng); });
-  json details = {{"grasps", grasps.grasps.size()}, {"diagnostics", diagnostics_to_json(grasps.diagnostics)}};
-  if (!grasps.grasps.empty()) details["best"] = grasp_to_json(grasps.grasps.front());
-  out.record()["grasp_found"] = !grasps.grasps.empty();
-  if (!out.end("grasp", grasps.status, grasps.message, elapsed_s(start), details) || grasps.grasps.empty() ||
-      !in.scene) {
-    out.send();
-    return;
+  for (int g : unit.grasp_indices) {
+    if (!perceived) {
+      // Every synthesiser of the trial gets the perception failure as its record.
+      json r = record.json();
+      r["synthesizer"] = synthesizer_label(e, g);
+      send_record(channel, r, perception_s);
+      continue;
+    }
+    run_child(e, plugins, g, perception, record, id, perception_s, isolate, artifacts_root, channel);
   }
-  if (plugins.robot && !run_execution(e, seed, plugins, unit, stage, grasps.grasps.front(), *in.scene, out)) {
-    out.send();
-    return;
-  }
-  for (std::size_t c = 0; c < plugins.checkers.size(); ++c)
-    run_checker(e, seed, plugins, unit, c, stage, grasps, *in.scene, out);
-  out.send();
 }
 
 }  // namespace graspbench::detail

@@ -1,7 +1,11 @@
 // A grasp synthesiser that fails on purpose, to test that the runner survives it:
-// mode segfault | abort | hang | throw | ok (ok returns one grasp at the cloud's centroid).
+// mode segfault | abort | hang | throw | ok (ok returns one grasp at the cloud's centroid), and
+// results the host must refuse: ok_empty (ok, no grasp), nan_pose, skewed_rotation,
+// negative_opening.
 #include <graspbench/grasp_synthesizer.hpp>
 #include <graspbench/rng.hpp>
+
+#include <cmath>
 
 #include <csignal>
 #include <stdexcept>
@@ -18,6 +22,7 @@ class Misbehaving final : public graspbench::GraspSynthesizer {
     if (mode_ == "hang") std::this_thread::sleep_for(std::chrono::hours(1));
     if (mode_ == "throw") throw std::runtime_error("misbehaving_synthesizer was told to throw");
     graspbench::GraspResult result;
+    if (mode_ == "ok_empty") return result;
     if (!request.object_cloud_camera || request.object_cloud_camera->count_finite() == 0) {
       result.status = graspbench::Status::invalid_input;
       result.message = "empty cloud";
@@ -30,6 +35,10 @@ class Misbehaving final : public graspbench::GraspSynthesizer {
     graspbench::Grasp g;
     g.T_world_grasp.translation() = request.T_world_camera * (centroid / n);
     g.score = graspbench::uniform01(rng);  // seeded: same seed, same score
+    g.opening_width_m = 0.05;
+    if (mode_ == "nan_pose") g.T_world_grasp.translation().x() = std::nan("");
+    if (mode_ == "skewed_rotation") g.T_world_grasp.linear()(0, 1) = 0.3;
+    if (mode_ == "negative_opening") g.opening_width_m = -0.01;
     result.grasps.push_back(g);
     return result;
   }
@@ -43,7 +52,7 @@ struct Config {
 };
 
 void describe(graspbench::ParamVisitor& v, Config& c) {
-  v.text("mode", c.mode, {"ok", "segfault", "abort", "hang", "throw"}, "How to misbehave.");
+  v.text("mode", c.mode, {"ok", "segfault", "abort", "hang", "throw", "ok_empty", "nan_pose", "skewed_rotation", "negative_opening"}, "How to misbehave.");
 }
 
 graspbench::Plugin* create(const graspbench::ParamSet& p) {
