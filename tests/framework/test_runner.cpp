@@ -84,8 +84,13 @@ TEST_F(RunnerTest, MisbehavingPluginsAreRecordedAndTheRunCompletes) {
 }
 
 TEST_F(RunnerTest, SameSeedSameResultsAndSynthesisersSeeIdenticalInput) {
-  const auto a = read_jsonl(run(dir_.path() / "a").results_file);
-  const auto b = read_jsonl(run(dir_.path() / "b").results_file);
+  // With several jobs records arrive in any order: compare them in the order of their ids.
+  auto by_id = [](std::vector<json> records) {
+    std::sort(records.begin(), records.end(), [](const json& x, const json& y) { return x["id"] < y["id"]; });
+    return records;
+  };
+  const auto a = by_id(read_jsonl(run(dir_.path() / "a").results_file));
+  const auto b = by_id(read_jsonl(run(dir_.path() / "b").results_file));
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i]["status"], b[i]["status"]);
