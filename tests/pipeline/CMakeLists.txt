@@ -19,4 +19,8 @@ if(have_all)
   foreach(p ${needed})
     add_dependencies(pipeline_test graspbench_plugin_${p})
   endforeach()
+  # Every record of the shipped default experiment replays bit for bit from its folder.
+  add_test(NAME pipeline.replay_default
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_default.sh $<TARGET_FILE:graspbench_cli> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(pipeline.replay_default PROPERTIES TIMEOUT 600)
 endif()
