@@ -3,6 +3,7 @@
 #include <graspbench/error.hpp>
 #include <graspbench/experiment.hpp>
 #include <graspbench/grasp_checker.hpp>
+#include <graspbench/pipeline.hpp>
 #include <graspbench/registry.hpp>
 #include <graspbench/report.hpp>
 #include <graspbench/rng.hpp>
@@ -147,8 +148,9 @@ std::optional<Experiment> load_run_experiment(const fs::path& results_dir, const
   return std::nullopt;
 }
 
-/// The 3-D scenes of the records: each trial's scene sampled again from the experiment with the
-/// trial's own random stream (the runner's "scene@<label>"), so poses are those of the run.
+/// The 3-D scenes of the records: each trial's scene, cloud and physics trace computed again by
+/// the pipeline's own stage functions with the run's streams (pipeline.hpp), so they are the
+/// run's, or read from the record's artifacts (records/<id>/) when the run saved them.
 class SceneViews {
  public:
   SceneViews(const fs::path& results_dir, const HtmlReportOptions& options) : dir_(results_dir), options_(options) {
@@ -167,9 +169,7 @@ class SceneViews {
     if (!entry) return nullptr;
     auto& file = scene_files_[label];
     if (!file) file = std::make_shared<SceneFile>(entry->file, entry->object_file);
-    Rng rng = make_rng(record.value("seed", experiment_->seed), static_cast<std::uint64_t>(record.value("trial", 0)),
-                       "scene@" + label);
-    const Scene scene = file->sample(rng);
+    const Scene scene = sample_scene(*file, trial_of(record));
     json v = {{"record", index}, {"objects", json::array()}, {"obstacles", json::array()}};
     if (scene.table)
       v["table"] = {{"T", matrix_json(scene.table->T_world_top)},
@@ -193,8 +193,8 @@ class SceneViews {
     }
     add_grasp(record, v);
     add_artifacts(record, v);
-    if (!v.contains("cloud") && index < options_.max_cloud_records) add_cloud(record, scene, label, v);
-    if (!v.contains("trace") && index < options_.max_replay_records) add_replayed_trace(record, scene, label, v);
+    if (!v.contains("cloud") && index < options_.max_cloud_records) add_cloud(record, *file, v);
+    if (!v.contains("trace") && index < options_.max_replay_records) add_replayed_trace(record, scene, v);
     return v;
   }
 
@@ -202,6 +202,14 @@ class SceneViews {
   json grippers() const { return grippers_; }
 
  private:
+  TrialId trial_of(const json& record) const {
+    TrialId id;
+    id.seed = record.value("seed", experiment_->seed);
+    id.scene_label = record.value("scene", "-");
+    id.trial = record.value("trial", 0);
+    return id;
+  }
+
   void add_grasp(const json& record, json& v) {
     const json* best = nullptr;
     if (record.contains("stages") && record["stages"].contains("grasp") && record["stages"]["grasp"].contains("best"))
@@ -218,31 +226,24 @@ class SceneViews {
     }
   }
 
-  /// The object cloud the synthesiser saw, computed again: the experiment's sensor and segmenter
-  /// on the rebuilt scene with the trial's "sensor@" / "segmenter@" streams, as the runner does.
-  /// Kept only when its size equals the record's object_points (else the run differed).
-  void add_cloud(const json& record, const Scene& scene, const std::string& label, json& v) {
+  /// The object cloud the synthesiser saw, computed again by the pipeline's perceive() with the
+  /// trial's streams. Kept only when its size equals the record's object_points (else the run
+  /// differed).
+  void add_cloud(const json& record, const SceneFile& file, json& v) {
     if (!experiment_->sensor || !record.contains("object_points")) return;
     try {
       if (!sensor_) {
-        sensor_ = registry_.create<Sensor>(experiment_->sensor->plugin, experiment_->sensor->params);
+        sensor_ = make_stage<Sensor>(registry_, experiment_->sensor->plugin, experiment_->sensor->params);
         if (experiment_->segmenter)
-          segmenter_ = registry_.create<Segmenter>(experiment_->segmenter->plugin, experiment_->segmenter->params);
+          segmenter_ = make_stage<Segmenter>(registry_, experiment_->segmenter->plugin, experiment_->segmenter->params);
       }
-      const std::uint64_t seed = record.value("seed", experiment_->seed);
-      const auto trial = static_cast<std::uint64_t>(record.value("trial", 0));
-      SensorRequest request;
-      request.scene = &scene;
-      Rng sensor_rng = make_rng(seed, trial, "sensor@" + label);
-      const SensorFrame frame = sensor_->capture(request, sensor_rng);
-      if (frame.status != Status::ok) return;
-      PointCloud cloud = frame.cloud_camera;
-      std::size_t points = cloud.count_finite();
-      if (segmenter_) {
-        Rng segmenter_rng = make_rng(seed, trial, "segmenter@" + label);
-        cloud = segmenter_->segment(frame, segmenter_rng).object_cloud_camera;
-        points = cloud.size();
-      }
+      const TrialId id = trial_of(record);
+      TrialRecord scratch(experiment_->name, id, "-");
+      Perception perception;
+      if (!perceive(sensor_, segmenter_, &file, 0, id, scratch, &perception)) return;
+      const PointCloud& cloud = perception.segmentation.object_cloud_camera;
+      const SensorFrame& frame = perception.frame;
+      const std::size_t points = segmenter_ ? cloud.size() : cloud.count_finite();
       if (points != record["object_points"].get<std::size_t>()) {
         std::cerr << "graspbench report: record " << v["record"] << ": the recomputed cloud has " << points
                   << " points, the record " << record["object_points"] << "; no cloud shown\n";
@@ -263,11 +264,11 @@ class SceneViews {
     }
   }
 
-  /// The physics trace of the primary check, replayed: the experiment's checker on the rebuilt
-  /// scene and the record's best grasp with the trial's "checker:<synthesiser>@" stream (the
-  /// record's first check draws from it first). The replay's verdict goes with it, so a replay that
-  /// ends differently from the run (e.g. a pose stored with fewer digits) is shown as such.
-  void add_replayed_trace(const json& record, const Scene& scene, const std::string& label, json& v) {
+  /// The physics trace of the primary check, replayed: the pipeline's check_grasp() of the
+  /// experiment's primary checker on the rebuilt scene and the record's best grasp, with the
+  /// run's stream for rank 0. The replay's verdict goes with it, so a replay that ends
+  /// differently from the run is shown as such.
+  void add_replayed_trace(const json& record, const Scene& scene, json& v) {
     if (experiment_->checkers.empty() || !v.contains("grasp") || !record.contains("check_outcome")) return;
     const std::string synthesizer = record.value("synthesizer", "");
     const StageConfig* stage = nullptr;
@@ -278,22 +279,17 @@ class SceneViews {
     if (!stage || !T) return;
     const fs::path file = fs::temp_directory_path() / ("graspbench_report_trace_" + std::to_string(::getpid()) + ".jsonl");
     try {
-      if (!checker_) checker_ = registry_.create<GraspChecker>(experiment_->checkers.front().plugin, experiment_->checkers.front().params);
+      if (!checker_)
+        checker_ = make_stage<GraspChecker>(registry_, experiment_->checkers.front().plugin,
+                                            experiment_->checkers.front().params);
       Grasp grasp;
       grasp.T_world_grasp = *T;
       grasp.opening_width_m = best.value("opening_width_m", 0.0);
       grasp.score = best.value("score", 0.0);
       grasp.synthesizer = stage->plugin;
       grasp.gripper = stage->gripper->name;
-      CheckRequest request;
-      request.scene = &scene;
-      request.object_index = scene.target_object;
-      request.grasp = &grasp;
-      request.gripper = &*stage->gripper;
-      request.trace_file = file;
-      Rng rng = make_rng(record.value("seed", experiment_->seed), static_cast<std::uint64_t>(record.value("trial", 0)),
-                         "checker:" + synthesizer + "@" + label);
-      const CheckResult result = checker_->check(request, rng);
+      const CheckResult result =
+          check_grasp(checker_, scene, scene.target_object, grasp, *stage->gripper, 0, trial_of(record), file);
       if (fs::exists(file)) {
         json trace = read_trace(file);
         if (!trace.is_null()) {
@@ -310,7 +306,10 @@ class SceneViews {
 
   /// Per-record files written with `artifacts: true` (docs/results.md): the physics trace.
   void add_artifacts(const json& record, json& v) {
-    const fs::path trace = artifact(record, "trace");
+    fs::path trace = artifact(record, "trace");
+    std::error_code ec;
+    if (trace.empty() && record.contains("id") && fs::exists(dir_ / "records" / record.value("id", "") / "trace.jsonl", ec))
+      trace = dir_ / "records" / record.value("id", "") / "trace.jsonl";
     if (!trace.empty()) v["trace"] = read_trace(trace);
   }
 
@@ -368,9 +367,9 @@ class SceneViews {
   Registry registry_;
   std::optional<Experiment> experiment_;
   std::map<std::string, std::shared_ptr<SceneFile>> scene_files_;
-  std::shared_ptr<Sensor> sensor_;
-  std::shared_ptr<Segmenter> segmenter_;
-  std::shared_ptr<GraspChecker> checker_;
+  Stage<Sensor> sensor_;
+  Stage<Segmenter> segmenter_;
+  Stage<GraspChecker> checker_;
   json meshes_ = json::object(), grippers_ = json::object();
 };
 
