@@ -136,7 +136,6 @@ ObjectFrame make_object_frame(const ObjectFrameSpec& spec, Rng* noise_rng) {
   cloud.width = k.width_px;
   cloud.height = k.height_px;
   cloud.points.reserve(std::size_t(k.width_px) * k.height_px);
-  std::normal_distribution<double> noise(0.0, spec.noise_sigma_m > 0 ? spec.noise_sigma_m : 1.0);
   const Eigen::Vector3f nan = Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
   for (std::uint32_t v = 0; v < k.height_px; ++v)
     for (std::uint32_t u = 0; u < k.width_px; ++u) {
@@ -150,7 +149,7 @@ ObjectFrame make_object_frame(const ObjectFrameSpec& spec, Rng* noise_rng) {
       }
       double t = std::min(t_obj, t_table);
       if (!std::isfinite(t)) { cloud.points.push_back(nan); continue; }
-      if (noise_rng && spec.noise_sigma_m > 0) t += noise(*noise_rng);
+      if (noise_rng && spec.noise_sigma_m > 0) t += normal(*noise_rng, 0.0, spec.noise_sigma_m);
       const Eigen::Vector3f p_c = (t * ray_c.normalized()).cast<float>();
       cloud.points.push_back(p_c);
       if (t_obj < t_table) out.object_cloud_camera.points.push_back(p_c);

@@ -14,64 +14,45 @@ namespace graspbench::wrench_check {
 // ---------------------------------------------------------------------------------------------
 
 namespace {
-const char* model_name(ContactModel m) {
-  return m == ContactModel::frictionless ? "frictionless" : m == ContactModel::point ? "point" : "soft_finger";
+/// Every parameter, declared once: the descriptor's ParamSpecs and the read-back both come from it.
+void describe(graspbench::ParamVisitor& v, CheckConfig& c) {
+  v.real("finger_friction", c.finger_friction, "", 0.0, 5.0,
+         "Finger Coulomb coefficient; the contact's is its product with the object's (bullet_check's rule).");
+  v.integer("friction_cone_edges", c.friction_cone_edges, 3, 64,
+            "Edges of each linearised friction cone; more approximate the cone better and cost hull time.");
+  v.choice("contact_model", c.contact_model,
+           {{"soft_finger", ContactModel::soft_finger}, {"point", ContactModel::point},
+            {"frictionless", ContactModel::frictionless}},
+           "soft_finger: cone plus torsion about the normal; point: Coulomb cone only; frictionless: normal only.");
+  v.real("finger_patch_radius_m", c.patch_radius_m, "m", 0.0, 0.1,
+         "Soft finger: circular patch radius; torsion limit (2/3) mu a per newton (uniform pressure).");
+  v.real("characteristic_length_m", c.characteristic_length_m, "m", 0.0, 10.0,
+         "Torques are divided by it in the GWS; 0: the object's largest vertex distance from its centre of mass (GraspIt!).");
+  v.real("patch_tolerance_m", c.closing.patch_tolerance_m, "m", 0.0, 0.01,
+         "Mesh features this close behind a link's first touch join its contact patch (the contact is its centroid).");
+  v.real("proximal_max_angle_rad", c.closing.proximal_max_angle_rad, "rad", 0.1, 3.0,
+         "Travel of the proximal hinge from open (bullet_check's default).");
+  v.real("distal_max_angle_rad", c.closing.distal_max_angle_rad, "rad", 0.0, 3.0,
+         "Travel of the distal hinge relative to the proximal phalanx (bullet_check's default).");
+  v.boolean("couple_fingers", c.closing.couple_fingers,
+            "One actuator turns both under-actuated fingers alike: the gripper shifts along y_G until both touch at one angle (bullet_check's).");
+  v.real("pregrasp_offset_m", c.pregrasp_offset_m, "m", 0.0, 1.0,
+         "Approach start, back from the grasp along -z_G; the swept approach must be free (bullet_check's default).");
+  v.real("approach_clearance_m", c.approach_clearance_m, "m", 0.0, 0.01,
+         "The open gripper closer than this to the object, table or obstacles on the approach collides (0: touching).");
+  v.list("shake_directions_grasp", c.shake_directions_grasp, "",
+         "Tug directions in the grasp frame as x,y,z triplets (normalised); bullet_check's five by default.");
+  v.real("shake_force_scale", c.shake_force_scale, "", 0.0, 100.0,
+         "Tug force as a multiple of the object's weight (bullet_check's default 1).");
+  v.integer("linf_max_points", c.linf_max_points, 0, 1000000,
+            "L-infinity epsilon: two soft fingers exactly from face pairs; otherwise the largest Minkowski sum (prod of wrenches + 1 per contact) hulled, above: not computed; 0: off.");
 }
 }  // namespace
 
-std::vector<ParamSpec> param_specs() {
-  const CheckConfig d;
-  return {
-      real_param("finger_friction", d.finger_friction, "", 0.0, 5.0,
-                 "Finger Coulomb coefficient; the contact's is its product with the object's (bullet_check's rule)."),
-      int_param("friction_cone_edges", d.friction_cone_edges, 3, 64,
-                "Edges of each linearised friction cone; more approximate the cone better and cost hull time."),
-      string_param("contact_model", model_name(d.contact_model), {"soft_finger", "point", "frictionless"},
-                   "soft_finger: cone plus torsion about the normal; point: Coulomb cone only; frictionless: normal only."),
-      real_param("finger_patch_radius_m", d.patch_radius_m, "m", 0.0, 0.1,
-                 "Soft finger: circular patch radius; torsion limit (2/3) mu a per newton (uniform pressure)."),
-      real_param("characteristic_length_m", d.characteristic_length_m, "m", 0.0, 10.0,
-                 "Torques are divided by it in the GWS; 0: the object's largest vertex distance from its centre of mass (GraspIt!)."),
-      real_param("patch_tolerance_m", d.closing.patch_tolerance_m, "m", 0.0, 0.01,
-                 "Mesh features this close behind a link's first touch join its contact patch (the contact is its centroid)."),
-      real_param("proximal_max_angle_rad", d.closing.proximal_max_angle_rad, "rad", 0.1, 3.0,
-                 "Travel of the proximal hinge from open (bullet_check's default)."),
-      real_param("distal_max_angle_rad", d.closing.distal_max_angle_rad, "rad", 0.0, 3.0,
-                 "Travel of the distal hinge relative to the proximal phalanx (bullet_check's default)."),
-      bool_param("couple_fingers", d.closing.couple_fingers,
-                 "One actuator turns both under-actuated fingers alike: the gripper shifts along y_G until both touch at one angle (bullet_check's)."),
-      real_param("pregrasp_offset_m", d.pregrasp_offset_m, "m", 0.0, 1.0,
-                 "Approach start, back from the grasp along -z_G; the swept approach must be free (bullet_check's default)."),
-      real_param("approach_clearance_m", d.approach_clearance_m, "m", 0.0, 0.01,
-                 "The open gripper closer than this to the object, table or obstacles on the approach collides (0: touching)."),
-      list_param("shake_directions_grasp", d.shake_directions_grasp, "",
-                 "Tug directions in the grasp frame as x,y,z triplets (normalised); bullet_check's five by default."),
-      real_param("shake_force_scale", d.shake_force_scale, "", 0.0, 100.0,
-                 "Tug force as a multiple of the object's weight (bullet_check's default 1)."),
-      int_param("linf_max_points", d.linf_max_points, 0, 1000000,
-                "L-infinity epsilon: two soft fingers exactly from face pairs; otherwise the largest Minkowski sum (prod of wrenches + 1 per contact) hulled, above: not computed; 0: off."),
-  };
-}
+std::vector<ParamSpec> param_specs() { return graspbench::param_specs(describe); }
 
 CheckConfig config_from_params(const ParamSet& p) {
-  CheckConfig c;
-  c.finger_friction = p.get_real("finger_friction");
-  c.friction_cone_edges = static_cast<int>(p.get_int("friction_cone_edges"));
-  const std::string& model = p.get_string("contact_model");
-  c.contact_model = model == "frictionless" ? ContactModel::frictionless
-                    : model == "point"      ? ContactModel::point
-                                            : ContactModel::soft_finger;
-  c.patch_radius_m = p.get_real("finger_patch_radius_m");
-  c.characteristic_length_m = p.get_real("characteristic_length_m");
-  c.closing.patch_tolerance_m = p.get_real("patch_tolerance_m");
-  c.closing.proximal_max_angle_rad = p.get_real("proximal_max_angle_rad");
-  c.closing.distal_max_angle_rad = p.get_real("distal_max_angle_rad");
-  c.closing.couple_fingers = p.get_bool("couple_fingers");
-  c.pregrasp_offset_m = p.get_real("pregrasp_offset_m");
-  c.approach_clearance_m = p.get_real("approach_clearance_m");
-  c.shake_directions_grasp = p.get_list("shake_directions_grasp");
-  c.shake_force_scale = p.get_real("shake_force_scale");
-  c.linf_max_points = static_cast<long>(p.get_int("linf_max_points"));
+  CheckConfig c = graspbench::read_config(describe, p);
   if (c.shake_directions_grasp.size() % 3 != 0) {
     throw Error("wrench_check: shake_directions_grasp must hold x,y,z triplets, got " +
                 std::to_string(c.shake_directions_grasp.size()) + " numbers");
