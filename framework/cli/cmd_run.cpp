@@ -13,7 +13,7 @@ namespace {
 
 const char* const kRunUsage =
     "usage: graspbench run EXP.yaml [--out DIR] [--resume | --overwrite] [--trials N] [--seed S]\n"
-    "                      [--jobs N] [--no-isolation] [--quiet]\n\n"
+    "                      [--jobs N] [--shard K/N] [--no-isolation] [--quiet]\n\n"
     "Runs the experiment: every scene x trial in a worker process that perceives once, each grasp\n"
     "synthesiser of the trial in a forked child of it (a plugin that crashes or overruns its stage\n"
     "time limit is recorded as crash / timeout). The same seed gives the same records for any --jobs.\n"
@@ -25,12 +25,14 @@ const char* const kRunUsage =
     "  --trials N       trials per scene (overrides the file)\n"
     "  --seed S         experiment seed (overrides the file)\n"
     "  --jobs N         trials run at once (default: the number of cores)\n"
+    "  --shard K/N      run only part K of N of the trials (1 <= K <= N), e.g. one Slurm array\n"
+    "                   task; `graspbench merge` joins the parts' folders (docs/cluster.md)\n"
     "  --no-isolation   run in this process (for a debugger; no crash protection)\n"
     "  --quiet          no progress output\n\n"
     "exit: 0 all records ran, 1 some records failed (error, crash, timeout), 2 bad usage/config";
 
 int run(const std::vector<std::string>& argv) {
-  const Args args(argv, {"--out", "--trials", "--seed", "--jobs"}, {"--resume", "--overwrite", "--no-isolation", "--quiet"});
+  const Args args(argv, {"--out", "--trials", "--seed", "--jobs", "--shard"}, {"--resume", "--overwrite", "--no-isolation", "--quiet"});
   if (args.positional().size() != 1) throw UsageError("expected one experiment file");
   if (args.has("--resume") && args.has("--overwrite")) throw UsageError("--resume and --overwrite exclude each other");
   const Registry registry;
@@ -50,6 +52,13 @@ int run(const std::vector<std::string>& argv) {
     const long long jobs = args.integer("--jobs", 1);
     if (jobs < 1) throw UsageError("--jobs must be >= 1");
     options.jobs = static_cast<int>(jobs);
+  }
+  if (args.has("--shard")) {
+    try {
+      options.shard = parse_shard(args.value("--shard"));
+    } catch (const Error& e) {
+      throw UsageError(std::string("--shard: ") + e.what());
+    }
   }
   if (args.has("--seed")) options.seed = static_cast<std::uint64_t>(args.non_negative("--seed", 0));
   const RunSummary summary = run_experiment(experiment, registry, options);

@@ -23,4 +23,8 @@ if(have_all)
   add_test(NAME pipeline.replay_default
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay_default.sh $<TARGET_FILE:graspbench_cli> ${PROJECT_SOURCE_DIR})
   set_tests_properties(pipeline.replay_default PROPERTIES TIMEOUT 600)
+  # The scripts of `graspbench slurm`, run by hand as Slurm would: shards merge to the local run.
+  add_test(NAME pipeline.shard_scripts
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shard_scripts.sh $<TARGET_FILE:graspbench_cli> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(pipeline.shard_scripts PROPERTIES TIMEOUT 600)
 endif()

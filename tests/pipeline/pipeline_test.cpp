@@ -2,6 +2,8 @@
 #include "test_support.hpp"
 
 #include <graspbench/pipeline.hpp>
+#include <graspbench/results_folder.hpp>
+#include <graspbench/slurm.hpp>
 #include <graspbench/runner.hpp>
 
 #include <gtest/gtest.h>
@@ -9,7 +11,10 @@
 
 #include <fstream>
 #include <functional>
+#include <cstdlib>
 #include <map>
+#include <set>
+#include <sstream>
 
 namespace graspbench {
 namespace {
@@ -253,6 +258,196 @@ TEST_F(PipelineTest, TheHostRefusesInvalidPluginResultsNamingPluginAndValue) {
     EXPECT_NE(message.find(expected.at(mode)), std::string::npos) << message;
     EXPECT_FALSE(r.contains("verdicts")) << "an invalid grasp was physics-checked: " << r.dump();
   }
+}
+
+// ---- Shards (run --shard K/N) and their merge --------------------------------------------------
+
+/// A CSV file's rows without the columns that measure the machine (headers ending in _s).
+std::vector<std::vector<std::string>> csv_without_times(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::vector<std::string>> rows;
+  std::vector<bool> keep;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    if (keep.empty()) {
+      for (const auto& c : cells) keep.push_back(c.size() < 2 || c.compare(c.size() - 2, 2, "_s") != 0);
+    }
+    std::vector<std::string> kept;
+    for (std::size_t i = 0; i < cells.size() && i < keep.size(); ++i)
+      if (keep[i]) kept.push_back(cells[i]);
+    rows.push_back(kept);
+  }
+  return rows;
+}
+
+class ShardTest : public PipelineTest {
+ protected:
+  /// Five trials of the mug, two synthesisers: ten records, five trial units.
+  const std::string yaml_ = mug_experiment("    - {plugin: cshape}\n    - {plugin: cshape, label: all, params: {mode: all}}\n",
+                                           " {plugin: bullet_check}", 5);
+
+  fs::path run_part(const std::string& name, std::optional<Shard> shard, std::optional<std::uint64_t> seed = {},
+                    bool resume = false) {
+    const fs::path file = dir_.write("sharded.yaml", yaml_);
+    RunOptions options;
+    options.out_dir = dir_.path() / name;
+    options.quiet = true;
+    options.jobs = 2;
+    options.shard = shard;
+    options.seed = seed;
+    options.resume = resume;
+    run_experiment(load_experiment(file, registry_), registry_, options);
+    return options.out_dir;
+  }
+};
+
+TEST(ShardSpec, ParsesKOfNAndRefusesAnythingElse) {
+  const Shard s = parse_shard("2/4");
+  EXPECT_EQ(s.index, 2);
+  EXPECT_EQ(s.count, 4);
+  EXPECT_EQ(s.text(), "2/4");
+  for (const char* bad : {"0/4", "5/4", "2", "/4", "2/", "a/4", "2/4/1", "-1/4", "2/0", ""}) {
+    EXPECT_THROW(parse_shard(bad), Error) << bad;
+  }
+}
+
+TEST(ShardSpec, EveryPartGetsFloorOrCeilOfEachScenesTrialsAndTheRemaindersRotate) {
+  // 3 scenes x 5 trials over 4 parts: 15 units, each scene's 5 trials spread 2/1/1/1 and the
+  // extra trial of each scene lands on a different part, so the parts hold 4, 4, 4, 3 units.
+  const int scenes = 3, trials = 5, parts = 4;
+  std::vector<int> total(parts, 0);
+  for (int s = 0; s < scenes; ++s) {
+    std::vector<int> of_scene(parts, 0);
+    for (int t = 0; t < trials; ++t) {
+      int owners = 0;
+      for (int k = 1; k <= parts; ++k) {
+        if (Shard{k, parts}.holds(s * trials + t)) {
+          ++owners;
+          ++of_scene[static_cast<std::size_t>(k - 1)];
+          ++total[static_cast<std::size_t>(k - 1)];
+        }
+      }
+      EXPECT_EQ(owners, 1) << "every unit belongs to exactly one part";
+    }
+    for (int n : of_scene) EXPECT_TRUE(n == trials / parts || n == trials / parts + 1) << n;
+  }
+  EXPECT_EQ(total, (std::vector<int>{4, 4, 4, 3}));
+}
+
+TEST_F(ShardTest, PartsHoldDisjointTrialsAndMergeIntoTheUnshardedRun) {
+  const fs::path full = run_part("full", std::nullopt);
+  std::vector<fs::path> parts;
+  std::set<std::string> seen;
+  for (int k = 1; k <= 3; ++k) {
+    parts.push_back(run_part("part" + std::to_string(k), Shard{k, 3}));
+    for (const auto& r : read_jsonl(parts.back() / "results.jsonl")) {
+      EXPECT_EQ(r["trial"].get<int>() % 3, k - 1) << "part " << k << " ran trial " << r["trial"];
+      EXPECT_TRUE(seen.insert(r["id"].get<std::string>()).second) << r["id"] << " ran in two parts";
+    }
+  }
+  EXPECT_EQ(seen.size(), 10u);
+
+  MergeOptions options;
+  options.out_dir = dir_.path() / "merged";
+  const MergeSummary s = merge_results(parts, registry_, options);
+  EXPECT_TRUE(s.complete());
+  EXPECT_EQ(s.records_expected, 10);
+  EXPECT_EQ(s.records_written, 10);
+  EXPECT_TRUE(s.duplicates.empty() && s.shards_absent.empty());
+
+  const auto differences = compare_results_folders(options.out_dir, full);
+  EXPECT_TRUE(differences.empty()) << differences.front();
+  for (const char* summary : {"summary.csv", "summary_paired.csv", "summary_details.csv"}) {
+    EXPECT_EQ(csv_without_times(options.out_dir / summary), csv_without_times(full / summary)) << summary;
+  }
+  // The unsharded order: scene, then trial, then synthesiser.
+  std::vector<std::string> order;
+  for (const auto& r : read_jsonl(options.out_dir / "results.jsonl")) order.push_back(r["id"].get<std::string>());
+  ASSERT_EQ(order.size(), 10u);
+  EXPECT_EQ(order[0], "table_single+mug.t0.cshape");
+  EXPECT_EQ(order[1], "table_single+mug.t0.all");
+  EXPECT_EQ(order[9], "table_single+mug.t4.all");
+  EXPECT_EQ(load_run_info(options.out_dir).value("shard", ""), "") << "the merged folder is no shard";
+}
+
+TEST_F(ShardTest, MergeRefusesAnotherSeedAndReportsMissingDuplicateAndConflictingRecords) {
+  const fs::path a = run_part("a", Shard{1, 2});
+  const fs::path b = run_part("b", Shard{2, 2}, 7);
+  MergeOptions options;
+  options.out_dir = dir_.path() / "merged";
+  try {
+    merge_results({a, b}, registry_, options);
+    FAIL() << "folders of different seeds were merged";
+  } catch (const MergeMismatchError& e) {
+    EXPECT_NE(std::string(e.what()).find("hash"), std::string::npos) << e.what();
+  }
+
+  // Part 1 twice, part 2 not at all; in the copy one record's verdict is changed.
+  const fs::path copy = dir_.path() / "a_copy";
+  fs::copy(a, copy, fs::copy_options::recursive);
+  fs::remove(copy / ".lock");
+  auto records = read_jsonl(copy / "results.jsonl");
+  ASSERT_EQ(records.size(), 6u);  // trials 0, 2, 4 x two synthesisers
+  records[0]["status"] = "error";
+  std::ofstream(copy / "results.jsonl") << [&] {
+    std::string text;
+    for (const auto& r : records) text += r.dump() + "\n";
+    return text;
+  }();
+  const MergeSummary s = merge_results({a, copy}, registry_, options);
+  EXPECT_FALSE(s.complete());
+  EXPECT_EQ(s.shards_absent, (std::vector<std::string>{"2/2"}));
+  EXPECT_EQ(s.missing.size(), 4u);  // trials 1, 3 x two synthesisers
+  EXPECT_EQ(s.duplicates.size(), 5u);
+  ASSERT_EQ(s.conflicts.size(), 1u);
+  EXPECT_NE(s.conflicts[0].find("status"), std::string::npos) << s.conflicts[0];
+  EXPECT_EQ(s.records_written, 6);
+  // Merging again over the merged folder needs --overwrite.
+  EXPECT_THROW(merge_results({a, copy}, registry_, options), ResultsExistError);
+}
+
+TEST_F(ShardTest, APartResumesOnlyAsTheSamePart) {
+  const fs::path part = run_part("p", Shard{1, 2});
+  try {
+    run_part("p", Shard{2, 2}, std::nullopt, true);
+    FAIL() << "--resume of part 1/2 as part 2/2 was accepted";
+  } catch (const ResumeMismatchError& e) {
+    EXPECT_NE(std::string(e.what()).find("shard 1/2, not shard 2/2"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(run_part("p", std::nullopt, std::nullopt, true), ResumeMismatchError);
+  run_part("p", Shard{1, 2}, std::nullopt, true);
+  EXPECT_EQ(read_jsonl(part / "results.jsonl").size(), 6u) << "the same part resumed and added nothing";
+}
+
+TEST(SlurmScripts, TheArrayRunsOneShardPerTaskAndTheMergeWaitsForAll) {
+  test::TempDir dir;
+  SlurmOptions o;
+  o.experiment_file = kSource + "/experiments/default.yaml";
+  o.out_dir = dir.path() / "sweep";
+  o.array_tasks = 4;
+  o.cpus_per_task = 2;
+  o.time_limit = "1:00:00";
+  o.seed = 7;
+  const SlurmScripts scripts = write_slurm_scripts(o);
+  std::ifstream array_in(scripts.array_script), merge_in(scripts.merge_script);
+  const std::string array((std::istreambuf_iterator<char>(array_in)), {});
+  const std::string merge((std::istreambuf_iterator<char>(merge_in)), {});
+  EXPECT_NE(array.find("#SBATCH --array=1-4\n"), std::string::npos) << array;
+  EXPECT_NE(array.find("#SBATCH --cpus-per-task=2\n"), std::string::npos);
+  EXPECT_NE(array.find("#SBATCH --time=1:00:00\n"), std::string::npos);
+  EXPECT_NE(array.find("--shard \"$k/4\" --jobs \"$jobs\""), std::string::npos) << array;
+  EXPECT_NE(array.find("--resume --seed 7"), std::string::npos) << array;
+  EXPECT_NE(merge.find(" merge \"${shards[@]}\" --out "), std::string::npos) << merge;
+  for (const auto& f : {scripts.array_script, scripts.merge_script}) {
+    EXPECT_EQ(std::system(("bash -n '" + f.string() + "'").c_str()), 0) << f << " is not valid bash";
+  }
+  o.partition = "gpu;rm -rf /";
+  EXPECT_THROW(write_slurm_scripts(o), Error);
+  o.partition.clear();
+  o.out_dir = dir.path() / "a sweep";  // #SBATCH lines cannot quote a path
+  EXPECT_THROW(write_slurm_scripts(o), Error);
 }
 
 }  // namespace

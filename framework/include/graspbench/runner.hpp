@@ -10,8 +10,25 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
 
 namespace graspbench {
+
+/// One of `count` deterministic parts of an experiment's trials (`run --shard K/N`, 1 <= K <= N).
+/// Trial units (scene x trial) are numbered scene-major; unit i belongs to part (i mod N) + 1, so
+/// every part gets floor or ceil of T/N trials of every scene, the remainders rotating over the
+/// parts: each part's expected cost is 1/N of the run's whatever the scenes cost
+/// (docs/cluster.md).
+struct Shard {
+  int index = 1;  ///< K, 1-based (Slurm's array task id)
+  int count = 1;  ///< N
+  std::string text() const { return std::to_string(index) + "/" + std::to_string(count); }
+  /// Whether trial unit `unit_index` (scene-major, 0-based) belongs to this part.
+  bool holds(int unit_index) const { return unit_index % count == index - 1; }
+};
+
+/// Parses "K/N" (1 <= K <= N); throws Error quoting the text otherwise.
+Shard parse_shard(const std::string& text);
 
 struct RunOptions {
   std::filesystem::path out_dir;       ///< default: results/<experiment name>
@@ -22,6 +39,7 @@ struct RunOptions {
   std::optional<int> jobs;             ///< trials run at once (default: default_jobs())
   bool isolate = true;                 ///< run each trial and synthesiser in a forked worker
   bool quiet = false;                  ///< no progress output
+  std::optional<Shard> shard;          ///< run only this part of the trials
 };
 
 struct RunSummary {

@@ -4,6 +4,7 @@
 
 #include <graspbench/error.hpp>
 #include <graspbench/grasp_picture.hpp>
+#include <graspbench/results_folder.hpp>
 
 #include <fstream>
 
@@ -12,38 +13,6 @@ namespace graspbench {
 namespace fs = std::filesystem;
 
 namespace {
-
-/// Fields that measure the machine, not the result: never compared.
-bool is_timing(const std::string& key) {
-  return key == "time_s" || key == "wall_time_s" || key == "step_times_s" || key == "planning_time_s" ||
-         key == "simplification_time_s" || (key.size() > 2 && key.compare(key.size() - 2, 2, "_s") == 0 &&
-                                            key.find("time") != std::string::npos);
-}
-
-void compare(const Json& stored, const Json& replayed, const std::string& path, std::vector<std::string>* out) {
-  if (stored.is_object() && replayed.is_object()) {
-    for (const auto& [key, value] : stored.items()) {
-      if (is_timing(key)) continue;
-      if (!replayed.contains(key)) {
-        out->push_back(path + key + ": recorded, not replayed");
-        continue;
-      }
-      compare(value, replayed[key], path + key + ".", out);
-    }
-    for (const auto& [key, value] : replayed.items()) {
-      if (!is_timing(key) && !stored.contains(key)) out->push_back(path + key + ": replayed, not recorded");
-    }
-    return;
-  }
-  if (stored.is_array() && replayed.is_array() && stored.size() == replayed.size()) {
-    for (std::size_t i = 0; i < stored.size(); ++i)
-      compare(stored[i], replayed[i], path + std::to_string(i) + ".", out);
-    return;
-  }
-  if (stored != replayed) {
-    out->push_back(path.substr(0, path.size() - 1) + ": recorded " + stored.dump() + ", replayed " + replayed.dump());
-  }
-}
 
 Json find_record(const fs::path& results, const std::string& id) {
   std::ifstream in(results);
@@ -124,7 +93,7 @@ ReplayResult replay_record(const fs::path& results_dir, const std::string& id, c
   result.replayed = record.json();
   result.replayed["id"] = id;
   result.replayed["experiment_hash"] = result.stored.value("experiment_hash", "");
-  compare(result.stored, result.replayed, "", &result.differences);
+  result.differences = record_differences(result.stored, result.replayed, "recorded", "replayed");
 
   if (!options.draw_png.empty()) {
     const Eigen::Isometry3d T_camera_world = perception.frame.T_world_camera.inverse();

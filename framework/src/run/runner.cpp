@@ -156,14 +156,17 @@ json failure_record(const json& partial, const std::string& stage, const std::st
 
 namespace {
 
-/// The trials to run, in order; on --resume only those with a missing record, and in each only
-/// the missing synthesisers.
+/// The trials to run, in order: those of `shard` (all without one); on --resume only those with a
+/// missing record, and in each only the missing synthesisers. The shard is chosen on the whole
+/// plan, before --resume filters it, so a requeued part runs the same trials.
 std::vector<detail::TrialUnit> plan_trials(const Experiment& e, int trials, const std::vector<SceneFile>& scene_files,
-                                           const std::set<std::string>& done, int* skipped) {
+                                           const std::optional<Shard>& shard, const std::set<std::string>& done,
+                                           int* skipped) {
   std::vector<detail::TrialUnit> units;
   const int scene_count = e.scenes.empty() ? 1 : static_cast<int>(e.scenes.size());
   for (int s = 0; s < scene_count; ++s) {
     for (int t = 0; t < trials; ++t) {
+      if (shard && !shard->holds(s * trials + t)) continue;
       detail::TrialUnit unit;
       if (!e.scenes.empty()) {
         unit.scene = &e.scenes[static_cast<std::size_t>(s)];
@@ -383,21 +386,58 @@ void refuse_changed_experiment(const fs::path& dir, const fs::path& results, con
   throw ResumeMismatchError(text + "\nuse --overwrite to start again, or another --out");
 }
 
-void write_run_info(const fs::path& dir, const Experiment& e, const ExperimentFingerprint& print) {
+void write_run_info(const fs::path& dir, const Experiment& e, const ExperimentFingerprint& print, int trials,
+                    const std::optional<Shard>& shard) {
   json parts = json::object();
   for (const auto& [key, value] : print.parts) parts[key] = value;
-  const json info = {{"experiment_file", fs::absolute(e.file).lexically_normal().string()},
-                     {"hash", print.hash()},
-                     {"parts", parts}};
+  json info = {{"experiment_file", fs::absolute(e.file).lexically_normal().string()},
+               {"hash", print.hash()},
+               {"parts", parts},
+               {"trials", trials}};
+  if (shard) info["shard"] = shard->text();
   write_file_atomic(dir / "experiment_hash.json", json_pretty(info) + "\n");
 }
 
-int trial_count(const Experiment& e, int trials) {
-  return (e.scenes.empty() ? 1 : static_cast<int>(e.scenes.size())) * trials *
-         (e.grasp.empty() ? 1 : static_cast<int>(e.grasp.size()));
+/// A part of a sharded run resumes only as the same part: another K/N would hold other trials.
+void refuse_other_shard(const fs::path& dir, const std::optional<Shard>& shard) {
+  std::ifstream in(dir / "experiment_hash.json");
+  const json info = json::parse(in, nullptr, false);
+  if (info.is_discarded()) return;  // refuse_changed_experiment has said what is wrong
+  const std::string before = info.value("shard", "");
+  const std::string now = shard ? shard->text() : "";
+  if (before == now) return;
+  throw ResumeMismatchError(dir.string() + ": --resume refused: the folder holds " +
+                            (before.empty() ? std::string("an unsharded run") : "shard " + before) + ", not " +
+                            (now.empty() ? std::string("an unsharded run") : "shard " + now) +
+                            "; use the same --shard, or another --out");
+}
+
+/// The records the run (or its shard) holds when complete.
+int record_count(const Experiment& e, int trials, const std::optional<Shard>& shard) {
+  const int scene_count = e.scenes.empty() ? 1 : static_cast<int>(e.scenes.size());
+  int units = 0;
+  for (int i = 0; i < scene_count * trials; ++i) units += (!shard || shard->holds(i)) ? 1 : 0;
+  return units * (e.grasp.empty() ? 1 : static_cast<int>(e.grasp.size()));
 }
 
 }  // namespace
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  auto number = [&](const std::string& part) {
+    if (part.empty() || part.size() > 9 || part.find_first_not_of("0123456789") != std::string::npos) return -1;
+    return std::stoi(part);
+  };
+  Shard shard;
+  if (slash != std::string::npos) {
+    shard.index = number(text.substr(0, slash));
+    shard.count = number(text.substr(slash + 1));
+  }
+  if (slash == std::string::npos || shard.count < 1 || shard.index < 1 || shard.index > shard.count) {
+    throw Error("shard '" + text + "': expected K/N with 1 <= K <= N, e.g. 2/4");
+  }
+  return shard;
+}
 
 int default_jobs() {
   const unsigned cores = std::thread::hardware_concurrency();
@@ -431,15 +471,18 @@ RunSummary run_experiment(const Experiment& e, const Registry& registry, const R
     // The records' own experiment name and seed first (the plainest message), then the
     // fingerprint of everything else, naming each part that changed.
     detail::check_resume_matches(summary.results_file, records, e.name, seed);
-    if (!records.empty()) refuse_changed_experiment(dir, summary.results_file, print);
+    if (!records.empty()) {
+      refuse_changed_experiment(dir, summary.results_file, print);
+      refuse_other_shard(dir, options.shard);
+    }
     for (const auto& r : records) done.insert(detail::record_key(r));
   }
-  write_run_info(dir, e, print);
+  write_run_info(dir, e, print, trials, options.shard);
   write_file_atomic(dir / "experiment.yaml", read_input_file(e.file, "experiment file", std::uintmax_t(1) << 26));
   const std::string hash = print.hash();
 
-  const auto units = plan_trials(e, trials, scene_files, done, &summary.records_skipped);
-  detail::Progress progress(trial_count(e, trials), options.quiet);
+  const auto units = plan_trials(e, trials, scene_files, options.shard, done, &summary.records_skipped);
+  detail::Progress progress(record_count(e, trials, options.shard), options.quiet);
   progress.skip(summary.records_skipped);
   AppendFile out(summary.results_file);
   TrialScheduler scheduler(e, seed, plugins, options.isolate, e.artifacts ? dir / "records" : fs::path(),
