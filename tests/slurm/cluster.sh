@@ -137,6 +137,13 @@ print_logs() {
 
 # ---- start / stop ---------------------------------------------------------------------------
 
+# A failed start leaves nothing running: the caller may not know it has anything to stop.
+start_failed() {
+  print_logs "$1"
+  stop "$1"
+  die "$2"
+}
+
 start() {
   local dir=$1
   [ "$(id -u)" -eq 0 ] || die "needs root (SlurmUser=root and a private munged)"
@@ -150,7 +157,7 @@ start() {
   # A unix socket path holds at most 107 bytes.
   [ ${#dir} -le 80 ] || die "folder path too long for the munge socket: $dir"
   mkdir -p "$dir"/{munge,state,spool,run,log,tmp}
-  chmod 700 "$dir/munge"
+  chmod 755 "$dir/munge"  # clients of any user reach the socket; the key itself is 0400
 
   dd if=/dev/urandom of="$dir/munge/munge.key" bs=1024 count=1 status=none
   chmod 400 "$dir/munge/munge.key"
@@ -158,7 +165,7 @@ start() {
   munged --force --key-file="$dir/munge/munge.key" --socket="$dir/munge/munge.socket" \
          --pid-file="$dir/run/munged.pid" --log-file="$dir/log/munged.log" \
          --seed-file="$dir/munge/munged.seed" \
-    || { print_logs "$dir"; die "munged failed to start"; }
+    || start_failed "$dir" "munged failed to start"
 
   local node cpus mem_mb
   node=$(hostname -s)
@@ -173,8 +180,8 @@ start() {
   printf 'export SLURM_CONF=%q\n' "$SLURM_CONF" > "$dir/env"
 
   # -i: ignore state of an earlier run (there is none: the folder is fresh).
-  slurmctld -i -f "$SLURM_CONF" || { print_logs "$dir"; die "slurmctld failed to start"; }
-  slurmd -f "$SLURM_CONF" -N "$node" || { print_logs "$dir"; die "slurmd failed to start"; }
+  slurmctld -i -f "$SLURM_CONF" || start_failed "$dir" "slurmctld failed to start"
+  slurmd -f "$SLURM_CONF" -N "$node" || start_failed "$dir" "slurmd failed to start"
 
   local tenths=300 state=""
   while [ $tenths -gt 0 ]; do
@@ -182,10 +189,7 @@ start() {
     [ "$state" = idle ] && break
     sleep 0.2; tenths=$((tenths - 2))
   done
-  if [ "$state" != idle ]; then
-    print_logs "$dir"
-    die "node $node not idle 30 s after start (sinfo says '${state:-nothing}')"
-  fi
+  [ "$state" = idle ] || start_failed "$dir" "node $node not idle 30 s after start (sinfo says '${state:-nothing}')"
   log "one-node cluster up: node $node, $cpus CPUs, $mem_mb MB, SLURM_CONF=$SLURM_CONF"
   echo "$dir/env"
 }
