@@ -31,7 +31,8 @@ endfunction()
 # A grasp synthesiser written as a free function over its Config (graspbench/synthesizer_plugin.hpp):
 # the algorithm as the static library <name>_core (include/ public; its unit tests and benchmark
 # link it directly), the plugin MODULE from src/plugin.cpp, and, where they exist and the test
-# functions are defined, test/<name>_test.cpp and bench/<name>_bench.cpp.
+# functions are defined, test/<name>_test.cpp (CTest names `<name>.<Suite>.<Test>`) and
+# bench/<name>_bench.cpp.
 function(graspbench_add_synthesizer name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
   set(core ${name}_core)
@@ -50,7 +51,7 @@ function(graspbench_add_synthesizer name)
   graspbench_add_plugin(${name} SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/plugin.cpp LIBRARIES ${core})
   set(test_source ${CMAKE_CURRENT_SOURCE_DIR}/test/${name}_test.cpp)
   if(COMMAND graspbench_add_gtest AND EXISTS ${test_source})
-    graspbench_add_gtest(${name}_test SOURCES ${test_source} LIBRARIES ${core})
+    graspbench_add_gtest(${name}_test SOURCES ${test_source} LIBRARIES ${core} TEST_PREFIX ${name}. NAMED_PARAMS)
   endif()
   set(bench_source ${CMAKE_CURRENT_SOURCE_DIR}/bench/${name}_bench.cpp)
   if(COMMAND graspbench_add_benchmark AND EXISTS ${bench_source})

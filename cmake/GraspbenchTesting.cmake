@@ -1,8 +1,11 @@
 # Test and benchmark helpers for in-tree code.
 #
 # graspbench_add_gtest(<name> SOURCES <files...> [LIBRARIES <libs...>] [LABELS <labels...>]
-#                      [TIMEOUT <s>])
-#   A GoogleTest executable under build/tests/, registered with CTest as one test per TEST().
+#                      [TIMEOUT <s>] [TEST_PREFIX <prefix>] [NAMED_PARAMS])
+#   A GoogleTest executable under build/tests/, registered with CTest as one test per TEST(),
+#   each named <prefix><Suite>.<Test> (a plugin's tests: `<plugin>.`, so `ctest -R <plugin>`).
+#   NAMED_PARAMS: the TEST_P instantiations name their parameters (grasp_contract.hpp), so the
+#   CTest name is the GoogleTest one, without the printed value.
 #   Label slow tests "long": the default test set (`ctest -LE long`) must stay fast.
 # graspbench_add_benchmark(<name> SOURCES <files...> [LIBRARIES <libs...>])
 #   A Google Benchmark executable under build/bench/.
@@ -10,7 +13,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 function(graspbench_add_gtest name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBRARIES;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "NAMED_PARAMS" "TIMEOUT;TEST_PREFIX" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE graspbench GTest::gtest GTest::gtest_main ${ARG_LIBRARIES})
   target_compile_options(${name} PRIVATE ${GRASPBENCH_WARNINGS})
@@ -25,8 +28,12 @@ function(graspbench_add_gtest name)
   if(ARG_LABELS)
     list(APPEND props LABELS "${ARG_LABELS}")
   endif()
+  set(pretty)
+  if(ARG_NAMED_PARAMS)
+    set(pretty NO_PRETTY_VALUES)
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60
-    PROPERTIES ${props})
+    TEST_PREFIX "${ARG_TEST_PREFIX}" ${pretty} PROPERTIES ${props})
 endfunction()
 
 find_package(benchmark QUIET)
