@@ -1,9 +1,9 @@
-// Known geometry in, known answer out (docs/baselines.md): primitives ray-cast on a table.
+// Known geometry in, known answer out (docs/baselines.md): the parallel-jaw grasp contract
+// (graspbench/grasp_contract.hpp) on primitives ray-cast on a table, and what GPD's own labels say.
 #include <gpd_geometric/gpd_geometric.hpp>
 
-#include <graspbench/gripper.hpp>
+#include <graspbench/grasp_contract.hpp>
 #include <graspbench/parallel_jaw.hpp>
-#include <graspbench/synthetic.hpp>
 
 #include <gtest/gtest.h>
 
@@ -12,12 +12,9 @@
 namespace {
 
 using namespace graspbench;
-using Shape = ObjectFrameSpec::Shape;
+using namespace graspbench::contract;
 
-GripperModel gripper(const std::string& name) {
-  return load_gripper(std::string(GRASPBENCH_SOURCE_DIR) + "/configs/grippers/" + name + ".yaml");
-}
-GripperModel franka() { return gripper("franka_hand_like"); }
+GripperModel franka() { return load_gripper(GRASPBENCH_SOURCE_DIR "/configs/grippers/franka_hand_like.yaml"); }
 
 GraspResult run(const ObjectFrame& f, const GripperModel& g, std::uint64_t seed = 1, int samples = 60) {
   gpd_geometric::Config c;
@@ -27,30 +24,29 @@ GraspResult run(const ObjectFrame& f, const GripperModel& g, std::uint64_t seed 
 
 // The antipodal test's resolution: the friction cone plus the error of PCA normals on a rendered
 // view (a few degrees).
-const double kConeRad = (gpd_geometric::Config{}.friction_coeff + 5.0) * M_PI / 180.0;
+double cone_rad(const GripperModel&) { return (gpd_geometric::Config{}.friction_coeff + 5.0) * M_PI / 180.0; }
 
-// A 5 x 12 x 10 cm box: the only pair of opposite faces within an 8 cm opening are the 12 x 10 cm
-// faces 5 cm apart. One view shows at most one of them (full antipodal labels need both), so the
-// best hand is half antipodal with its closing axis within the cone of the narrow side's normal.
-TEST(GpdGeometric, ClosesABoxAcrossItsNarrowSide) {
-  const GripperModel g = franka();
-  const ObjectFrameSpec s = box_spec({0.05, 0.12, 0.10}, 0.4, 0.3);
-  const ObjectFrame f = make_object_frame(s);
-  const GraspResult r = run(f, g);
-  EXPECT_EQ(best_closing_fault(r, s, f, g, Eigen::Vector3d::UnitX(), Closing::along, kConeRad), "");
-  ASSERT_FALSE(r.grasps.empty());
-  EXPECT_GE(r.grasps.front().metrics.at("antipodal_label"), 1.0);
+GraspContract gpd_geometric_contract() {
+  GraspContract c;
+  c.run = [](const ObjectFrame& f, const GripperModel& g, std::uint64_t seed) { return run(f, g, seed); };
+  c.grippers_dir = GRASPBENCH_SOURCE_DIR "/configs/grippers";
+  c.refusals = {{"lacquey_fetch", "parallel_jaw", ObjectFrameSpec{}}};
+  c.too_wide.clear();  // GPD's candidate stage keeps half-antipodal pinches: its own test below
+  // The only pair of opposite faces within an 8 cm opening are the 12 x 10 cm faces 5 cm apart. One
+  // view shows at most one of them (full antipodal labels need both), so the best hand is half
+  // antipodal with its closing axis within the cone of the narrow side's normal.
+  c.closes.push_back(narrow_box(cone_rad, [](const Grasp& best, const ObjectFrameSpec&, const ObjectFrame&,
+                                             const GripperModel&) {
+    EXPECT_GE(best.metrics.at("antipodal_label"), 1.0);
+  }));
+  // An upright 6 cm cylinder: surface normals are radial, so an antipodal hand closes across the axis.
+  ObjectFrameSpec upright = cylinder_spec(0.06, 0.18, false);
+  upright.elevation_rad = 0.5;
+  c.closes.push_back({"AnUprightCylinderAcrossItsAxis", upright, Eigen::Vector3d::UnitZ(), Closing::across, cone_rad, {}});
+  return c;
 }
 
-// An upright 6 cm cylinder: surface normals are radial, so an antipodal hand closes across the axis.
-TEST(GpdGeometric, ClosesAnUprightCylinderAcrossItsAxis) {
-  const GripperModel g = franka();
-  ObjectFrameSpec s = cylinder_spec(0.06, 0.18, false);
-  s.elevation_rad = 0.5;
-  const ObjectFrame f = make_object_frame(s);
-  const GraspResult r = run(f, g);
-  EXPECT_EQ(best_closing_fault(r, s, f, g, Eigen::Vector3d::UnitZ(), Closing::across, kConeRad), "");
-}
+GRASPBENCH_GRASP_CONTRACT(GpdGeometric, gpd_geometric_contract);
 
 // A 12 cm cube offers no pair of opposite faces within 8 cm: no hand is fully antipodal, and with
 // min_antipodal_label = 2 nothing is returned. (At the default 1, GPD's candidate stage keeps
@@ -68,13 +64,6 @@ TEST(GpdGeometric, ReturnsNoFullyAntipodalHandForAnObjectWiderThanTheOpening) {
   EXPECT_TRUE(strict.grasps.empty());
 }
 
-TEST(GpdGeometric, RefusesAnUnderActuatedGripper) {
-  const GripperModel g = gripper("lacquey_fetch");
-  const GraspResult r = run(make_object_frame(ObjectFrameSpec{}), g);
-  EXPECT_EQ(r.status, Status::invalid_input);
-  EXPECT_NE(r.message.find("parallel_jaw"), std::string::npos) << r.message;
-}
-
 // Over random boxes and cylinders and views: GPD checks hands against the points it sees, so no
 // returned hand holds a seen point or reaches below the table, every one has seen points between
 // its fingers, and the same seed gives the same hands.
@@ -82,14 +71,7 @@ TEST(GpdGeometric, PropertyHandsClearTheSeenCloudAndHoldItOverSeeds) {
   const GripperModel g = franka();
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     Rng rng(seed);
-    auto u = [](Rng& r) { return uniform01(r); };
-    ObjectFrameSpec s;
-    s.shape = seed % 2 ? Shape::box : Shape::cylinder;
-    s.size_m = Eigen::Vector3d(0.03 + 0.04 * u(rng), 0.05 + 0.1 * u(rng), 0.06 + 0.12 * u(rng));
-    s.yaw_rad = 2 * M_PI * u(rng);
-    s.azimuth_rad = 2 * M_PI * u(rng);
-    s.elevation_rad = 0.4 + 0.8 * u(rng);
-    const ObjectFrame f = make_object_frame(s);
+    const ObjectFrame f = make_object_frame(random_box_or_cylinder_spec(rng, seed));
     const GraspResult r = run(f, g, seed, 30);
     ASSERT_NE(r.status, Status::invalid_input) << "seed " << seed << " " << r.message;
     std::vector<Eigen::Vector3d> seen;

@@ -1,91 +1,43 @@
-// Known geometry in, known answer out (docs/baselines.md): primitives ray-cast on a table.
+// Known geometry in, known answer out (docs/baselines.md): the parallel-jaw grasp contract
+// (graspbench/grasp_contract.hpp) on primitives ray-cast on a table.
 #include <principal_axis/principal_axis.hpp>
 
-#include <graspbench/gripper.hpp>
-#include <graspbench/synthetic.hpp>
-
-#include <gtest/gtest.h>
-
-#include <cmath>
+#include <graspbench/grasp_contract.hpp>
 
 namespace {
 
 using namespace graspbench;
+using namespace graspbench::contract;
 
-GripperModel gripper(const std::string& name) {
-  return load_gripper(std::string(GRASPBENCH_SOURCE_DIR) + "/configs/grippers/" + name + ".yaml");
-}
-GripperModel franka() { return gripper("franka_hand_like"); }
-
-GraspResult run(const ObjectFrame& f, const GripperModel& g, std::uint64_t seed = 1) {
-  return synthesize_on(&principal_axis::synthesize, principal_axis::Config{}, f, g, seed);
-}
-
-ObjectFrame box_frame(const Eigen::Vector3d& size_m, double yaw_rad, double azimuth_rad = 0.3) {
-  return make_object_frame(box_spec(size_m, yaw_rad, azimuth_rad));
+// Across the minor axis: certain when even the long side fits, impossible when the short one does
+// not (4 mm margins for the cell grid).
+Expect fits_across_minor_axis(const ObjectFrameSpec& spec, const GripperModel& g) {
+  const double c2 = 2 * principal_axis::Config{}.clearance_m;
+  if (std::max(spec.size_m.x(), spec.size_m.y()) + c2 < g.max_opening_m - 0.004) return Expect::ok;
+  if (std::min(spec.size_m.x(), spec.size_m.y()) + c2 > g.max_opening_m + 0.004) return Expect::no_result;
+  return Expect::either;
 }
 
-// A 5 x 12 x 10 cm box: its top-view principal axis is the 12 cm side, so the jaw closes across the 5 cm one.
-TEST(PrincipalAxis, ClosesABoxAcrossItsNarrowSide) {
-  const GripperModel g = franka();
-  const ObjectFrameSpec s = box_spec({0.05, 0.12, 0.10}, 0.4, 0.3);
-  const ObjectFrame f = make_object_frame(s);
-  const GraspResult r = run(f, g);
-  ASSERT_EQ(best_closing_fault(r, s, f, g, Eigen::Vector3d::UnitX(), Closing::along, 3.0 * M_PI / 180.0), "");
-  const Grasp& best = r.grasps.front();
-  EXPECT_LT(best.approach_axis_world().z(), -0.999);  // straight down
-  EXPECT_NEAR(best.metrics.at("object_width_m"), 0.05, 0.005);
-  EXPECT_NEAR(best.metrics.at("axis_offset_m"), 0.0, 1e-12);  // the paper's grasp: at the centroid
-  // Pads reach below the top (10 cm) and stop above the table.
-  const double tip_z = best.centre_world().z() - (g.finger_depth_m - g.palm_offset_m);
-  EXPECT_LT(tip_z, 0.10 - 0.01);
-  EXPECT_GT(tip_z, 0.0);
+GraspContract principal_axis_contract() {
+  GraspContract c;
+  c.run = [](const ObjectFrame& f, const GripperModel& g, std::uint64_t seed) {
+    return synthesize_on(&principal_axis::synthesize, principal_axis::Config{}, f, g, seed);
+  };
+  c.grippers_dir = GRASPBENCH_SOURCE_DIR "/configs/grippers";
+  c.max_approach_z = -0.999;  // straight down
+  // The box's top-view principal axis is its 12 cm side, so the jaw closes across the 5 cm one.
+  c.closes.push_back(narrow_box(within_deg(3.0), [](const Grasp& best, const ObjectFrameSpec& s, const ObjectFrame&,
+                                                    const GripperModel& g) {
+    EXPECT_NEAR(best.metrics.at("object_width_m"), 0.05, 0.005);
+    EXPECT_NEAR(best.metrics.at("axis_offset_m"), 0.0, 1e-12);  // the paper's grasp: at the centroid
+    expect_pads_between_table_and_top(best, s.size_m.z(), g);
+  }));
+  c.closes.push_back(lying_cylinder(within_deg(5.0)));
+  c.properties.push_back({"RandomBoxes", 20, [](Rng& rng, std::uint64_t) { return random_box_spec(rng); },
+                          fits_across_minor_axis});
+  return c;
 }
 
-TEST(PrincipalAxis, ClosesALyingCylinderAcrossItsAxis) {
-  const GripperModel g = franka();
-  const ObjectFrameSpec s = cylinder_spec(0.05, 0.20, true, -0.7);
-  const ObjectFrame f = make_object_frame(s);
-  const GraspResult r = run(f, g);
-  EXPECT_EQ(best_closing_fault(r, s, f, g, Eigen::Vector3d::UnitX(), Closing::across, 5.0 * M_PI / 180.0), "");
-}
-
-TEST(PrincipalAxis, ReturnsNothingForAnObjectWiderThanTheOpening) {
-  const GripperModel g = franka();  // 8 cm
-  const GraspResult r = run(box_frame({0.10, 0.12, 0.08}, 0.2), g);
-  EXPECT_EQ(r.status, Status::no_result);
-  EXPECT_TRUE(r.grasps.empty());
-  EXPECT_NE(r.message.find("exceeds the opening"), std::string::npos) << r.message;
-}
-
-TEST(PrincipalAxis, RefusesAnUnderActuatedGripper) {
-  const GripperModel g = gripper("lacquey_fetch");
-  const GraspResult r = run(box_frame({0.05, 0.12, 0.10}, 0.0), g);
-  EXPECT_EQ(r.status, Status::invalid_input);
-  EXPECT_NE(r.message.find("parallel_jaw"), std::string::npos) << r.message;
-}
-
-// Over random boxes, yaws and views: every grasp comes from above, the open hand misses the whole
-// true box (seen and unseen faces) and the table, and the box lies between the pads.
-TEST(PrincipalAxis, PropertyHandClearsTheBoxAndHoldsItOverSeeds) {
-  const GripperModel g = franka();
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    Rng rng(seed);
-    const ObjectFrameSpec spec = random_box_spec(rng);
-    const Eigen::Vector3d size = spec.size_m;
-    const ObjectFrame f = make_object_frame(spec);
-    const GraspResult r = run(f, g, seed);
-    // Across the minor axis: certain when even the long side fits, impossible when the short one does not.
-    const double c2 = 2 * principal_axis::Config{}.clearance_m;
-    if (std::max(size.x(), size.y()) + c2 < g.max_opening_m - 0.004) {
-      ASSERT_EQ(r.status, Status::ok) << seed;
-    }
-    if (std::min(size.x(), size.y()) + c2 > g.max_opening_m + 0.004) {
-      ASSERT_EQ(r.status, Status::no_result) << seed;
-    }
-    EXPECT_EQ(first_grasp_fault(r, spec, f, g), "") << "seed " << seed;
-    for (const Grasp& grasp : r.grasps) EXPECT_LT(grasp.approach_axis_world().z(), -0.999) << "seed " << seed;
-  }
-}
+GRASPBENCH_GRASP_CONTRACT(PrincipalAxis, principal_axis_contract);
 
 }  // namespace
