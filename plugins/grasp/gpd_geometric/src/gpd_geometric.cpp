@@ -2,11 +2,11 @@
 
 #include <graspbench/neighbours.hpp>
 #include <graspbench/parallel_jaw.hpp>
+#include <graspbench/synthesizer_plugin.hpp>
 #include <graspbench/rng.hpp>
 
 #include <Eigen/Eigenvalues>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -81,15 +81,10 @@ struct Candidate {
 }  // namespace
 
 GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& rng) {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto since = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const StepClock clock;
   GraspResult r;
   std::vector<Vec> raw;
-  if (std::string why = read_parallel_jaw_request(request, 10, &raw); !why.empty()) {
-    r.status = Status::invalid_input;
-    r.message = "gpd_geometric: " + why;
-    return r;
-  }
+  if (!accept_parallel_jaw_request("gpd_geometric", request, 10, &raw, &r)) return r;
   const GripperModel& g = *request.gripper;
   const Hand hand = resolve(c, g);
   if (hand.od - 2 * hand.fw <= 0) {
@@ -102,7 +97,7 @@ GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& rng) {
   const std::vector<Vec> pts = voxel_downsample(raw, c.voxel_size);
   const NeighbourIndex index(pts);
   const std::vector<Vec> normals = estimate_normals(pts, index, c.normal_neighbours, Vec::Zero());
-  r.diagnostics.add_time("voxels_normals", since());
+  r.diagnostics.add_time("voxels_normals", clock.elapsed_s());
   // Stage 1b: samples, local frames, hands.
   auto pick = [&pts](Rng& r) { return std::size_t(uniform_index(r, pts.size())); };
   const double inner = hand.od - 2 * hand.fw;  // the opening between the fingers
@@ -186,7 +181,7 @@ GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& rng) {
     }
   }
   r.diagnostics.values["candidates"] = double(cands.size());
-  r.diagnostics.add_time("hands", since());
+  r.diagnostics.add_time("hands", clock.elapsed_s());
   std::stable_sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
   for (const Candidate& k : cands) {
     if (int(r.grasps.size()) >= c.max_grasps) break;
@@ -207,7 +202,7 @@ GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& rng) {
                      {"sample_index", double(k.sample)}, {"orientation_rad", k.angle}};
     r.grasps.push_back(grasp);
   }
-  r.diagnostics.add_time("total", since());
+  r.diagnostics.add_time("total", clock.elapsed_s());
   if (r.grasps.empty()) {
     r.status = Status::no_result;
     auto n = [&](const char* key) { return std::to_string(std::lround(r.diagnostics.values[key])); };

@@ -1,8 +1,8 @@
 #include <grasp_rectangle/grasp_rectangle.hpp>
 
 #include <graspbench/parallel_jaw.hpp>
+#include <graspbench/synthesizer_plugin.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -142,15 +142,10 @@ Contact jaw_contact(const HeightMap& m, double cx, double cy, double ux, double 
 }  // namespace
 
 GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& /*deterministic*/) {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto since = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const StepClock clock;
   GraspResult r;
   std::vector<Vec> pts;
-  if (std::string why = read_parallel_jaw_request(request, 3, &pts); !why.empty()) {
-    r.status = Status::invalid_input;
-    r.message = "grasp_rectangle: " + why;
-    return r;
-  }
+  if (!accept_parallel_jaw_request("grasp_rectangle", request, 3, &pts, &r)) return r;
   const GripperModel& g = *request.gripper;
   const Support s = support_of(request, pts);
   const ObjectImage im = object_image(request, pts, 1);
@@ -161,7 +156,7 @@ GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& /*dete
   if (view.size() < 3) view = pts;
   const double pad_w = g.width_m > 0 ? g.width_m : 0.02, pad_t = g.finger_thickness_m;
   const HeightMap m = height_map(view, s, c.cell_m, 0.5 * g.max_opening_m + pad_t + c.cell_m);
-  r.diagnostics.add_time("depth_image_gradient", since());
+  r.diagnostics.add_time("depth_image_gradient", clock.elapsed_s());
   r.diagnostics.values["cells"] = double(m.w) * m.h;
   std::vector<Rect> rects;
   const float threshold = float(c.gradient_threshold);
@@ -195,7 +190,7 @@ GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& /*dete
         }
       }
     }
-  r.diagnostics.add_time("rectangles", since());
+  r.diagnostics.add_time("rectangles", clock.elapsed_s());
   std::stable_sort(rects.begin(), rects.end(),
                    [](const Rect& p, const Rect& q) {
                      const double ap = std::min(p.area_a, p.area_b), aq = std::min(q.area_a, q.area_b);
@@ -233,7 +228,7 @@ GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& /*dete
     r.grasps.push_back(grasp);
   }
   r.diagnostics.values["rectangles_kept"] = double(rects.size());
-  r.diagnostics.add_time("total", since());
+  r.diagnostics.add_time("total", clock.elapsed_s());
   if (r.grasps.empty()) {
     r.status = Status::no_result;
     auto n = [&](const char* key) { return std::to_string(std::lround(r.diagnostics.values[key])); };

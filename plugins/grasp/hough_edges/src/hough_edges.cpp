@@ -1,8 +1,8 @@
 #include <hough_edges/hough_edges.hpp>
 
 #include <graspbench/parallel_jaw.hpp>
+#include <graspbench/synthesizer_plugin.hpp>
 
-#include <chrono>
 #include <cmath>
 
 namespace hough_edges {
@@ -142,15 +142,10 @@ bool region_between(const std::vector<Eigen::Vector2d>& flat, const Eigen::Vecto
 }  // namespace
 
 GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& /*deterministic*/) {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto since = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const StepClock clock;
   GraspResult r;
   std::vector<Vec> pts;
-  if (std::string why = read_parallel_jaw_request(request, 3, &pts); !why.empty()) {
-    r.status = Status::invalid_input;
-    r.message = "hough_edges: " + why;
-    return r;
-  }
+  if (!accept_parallel_jaw_request("hough_edges", request, 3, &pts, &r)) return r;
   const GripperModel& g = *request.gripper;
   const Support s = support_of(request, pts);
   const ObjectImage im = object_image(request, pts, 2);
@@ -158,7 +153,7 @@ GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& /*dete
   const std::vector<Line> lines = hough_lines(edges, im.width_px, im.height_px, c);
   r.diagnostics.values["edge_pixels"] = double(edges.size());
   r.diagnostics.values["hough_lines"] = double(lines.size());
-  r.diagnostics.add_time("edges_hough", since());
+  r.diagnostics.add_time("edges_hough", clock.elapsed_s());
   const Vec up = s.up_camera, seed = std::abs(up.x()) < 0.9 ? Vec::UnitX() : Vec::UnitY();
   const Vec a = (seed - seed.dot(up) * up).normalized(), b = up.cross(a);
   std::vector<Segment> segs;
@@ -218,7 +213,7 @@ GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& /*dete
     }
   rank_grasps(&grasps, std::size_t(c.max_grasps));
   r.grasps = std::move(grasps);
-  r.diagnostics.add_time("total", since());
+  r.diagnostics.add_time("total", clock.elapsed_s());
   if (r.grasps.empty()) {
     r.status = Status::no_result;
     auto n = [&](const char* key) { return std::to_string(std::lround(r.diagnostics.values[key])); };

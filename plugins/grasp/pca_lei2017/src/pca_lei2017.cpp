@@ -1,8 +1,8 @@
 #include <pca_lei2017/pca_lei2017.hpp>
 
 #include <graspbench/parallel_jaw.hpp>
+#include <graspbench/synthesizer_plugin.hpp>
 
-#include <chrono>
 #include <cmath>
 
 namespace pca_lei2017 {
@@ -70,14 +70,10 @@ bool place_clear_of_table(const Eigen::Vector3d& through, const Eigen::Vector3d&
 }  // namespace
 
 GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& /*deterministic*/) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const StepClock clock;
   GraspResult r;
   std::vector<Eigen::Vector3d> pts;
-  if (std::string why = read_parallel_jaw_request(request, 10, &pts); !why.empty()) {
-    r.status = Status::invalid_input;
-    r.message = "pca_lei2017: " + why;
-    return r;
-  }
+  if (!accept_parallel_jaw_request("pca_lei2017", request, 10, &pts, &r)) return r;
   const GripperModel& g = *request.gripper;
   const Support support = support_of(request, pts);
   const PrincipalAxes pa = principal_axes(pts);
@@ -85,7 +81,7 @@ GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& /*dete
   Eigen::Vector3d approach = pa.axes.col(2);
   if (approach.dot(pa.mean_m) < 0) approach = -approach;
   r.diagnostics.values["approach_rise"] = approach.dot(support.up_camera);
-  r.diagnostics.add_time("pca", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  r.diagnostics.add_time("pca", clock.elapsed_s());
   if (approach.dot(support.up_camera) > c.max_approach_rise) {
     r.status = Status::no_result;
     r.message = "pca_lei2017: the third principal axis approaches from below (approach·up = " +
@@ -138,7 +134,7 @@ GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& /*dete
   r.diagnostics.values["rejected_table"] = rejected_table;
   rank_grasps(&grasps, std::size_t(c.max_grasps));
   r.grasps = std::move(grasps);
-  r.diagnostics.add_time("total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  r.diagnostics.add_time("total", clock.elapsed_s());
   if (r.grasps.empty()) {
     r.status = Status::no_result;
     r.message = "pca_lei2017: no slice fits the opening " + std::to_string(g.max_opening_m) + " m (" +

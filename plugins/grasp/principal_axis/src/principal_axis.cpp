@@ -1,8 +1,8 @@
 #include <principal_axis/principal_axis.hpp>
 
 #include <graspbench/parallel_jaw.hpp>
+#include <graspbench/synthesizer_plugin.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <set>
 
@@ -36,14 +36,10 @@ std::vector<Eigen::Vector3d> region_points(const ObjectImage& im) {
 }  // namespace
 
 GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& /*deterministic*/) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const StepClock clock;
   GraspResult r;
   std::vector<Eigen::Vector3d> pts;
-  if (std::string why = read_parallel_jaw_request(request, 3, &pts); !why.empty()) {
-    r.status = Status::invalid_input;
-    r.message = "principal_axis: " + why;
-    return r;
-  }
+  if (!accept_parallel_jaw_request("principal_axis", request, 3, &pts, &r)) return r;
   const GripperModel& g = *request.gripper;
   const Support support = support_of(request, pts);
   // Step 1 (paper: object region of the depth image).
@@ -78,7 +74,7 @@ GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& /*dete
   const Eigen::Vector2d centroid = pa.mean_m.head<2>();
   r.diagnostics.values["region_cells"] = double(flat.size());
   r.diagnostics.values["elongation"] = std::sqrt(pa.variances_m2[0] / std::max(pa.variances_m2[1], 1e-12));
-  r.diagnostics.add_time("region_and_moments", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  r.diagnostics.add_time("region_and_moments", clock.elapsed_s());
   // Step 3: close across the axis at the centroid, alternatives slid along the axis as long as
   // the whole pad width stays on the region.
   const double half_slice = 0.5 * (g.width_m > 0 ? g.width_m : 0.02);
@@ -118,7 +114,7 @@ GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& /*dete
   }
   rank_grasps(&grasps, std::size_t(c.max_grasps));
   r.grasps = std::move(grasps);
-  r.diagnostics.add_time("total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  r.diagnostics.add_time("total", clock.elapsed_s());
   if (r.grasps.empty()) {
     r.status = Status::no_result;
     r.message = "principal_axis: the object's width across its principal axis plus 2 x clearance exceeds the opening " +

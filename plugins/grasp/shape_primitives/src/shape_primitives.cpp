@@ -2,9 +2,9 @@
 
 #include <graspbench/neighbours.hpp>
 #include <graspbench/parallel_jaw.hpp>
+#include <graspbench/synthesizer_plugin.hpp>
 #include <graspbench/rng.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -242,15 +242,10 @@ bool pre_grasp(const Fit& f, const Data& d, const GripperModel& g, const Config&
 }  // namespace
 
 GraspResult synthesize(const Config& k, const GraspRequest& request, Rng& rng) {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto since = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  const StepClock clock;
   GraspResult r;
   std::vector<Vec> raw;
-  if (std::string why = read_parallel_jaw_request(request, 10, &raw); !why.empty()) {
-    r.status = Status::invalid_input;
-    r.message = "shape_primitives: " + why;
-    return r;
-  }
+  if (!accept_parallel_jaw_request("shape_primitives", request, 10, &raw, &r)) return r;
   const GripperModel& g = *request.gripper;
   Data d;
   d.support = support_of(request, raw);
@@ -264,9 +259,9 @@ GraspResult synthesize(const Config& k, const GraspRequest& request, Rng& rng) {
     const NeighbourIndex index(d.p);
     d.n = estimate_normals(d.p, index, k.normal_neighbours, Vec::Zero());
   }
-  r.diagnostics.add_time("downsample_normals", since());
+  r.diagnostics.add_time("downsample_normals", clock.elapsed_s());
   std::vector<Fit> fits = {fit_box(d, k, rng), fit_cylinder(d, k, rng), fit_sphere(d, k, rng)};
-  r.diagnostics.add_time("ransac", since());
+  r.diagnostics.add_time("ransac", clock.elapsed_s());
   for (const Fit& f : fits) r.diagnostics.values[std::string("support_") + to_string(f.kind)] = f.support;
   std::stable_sort(fits.begin(), fits.end(), [](const Fit& a, const Fit& b) { return a.support > b.support; });
   for (const Fit& f : fits) {
@@ -287,7 +282,7 @@ GraspResult synthesize(const Config& k, const GraspRequest& request, Rng& rng) {
                      {"radius_m", f.radius_m}, {"length_m", f.length_m}};
     r.grasps.push_back(grasp);
   }
-  r.diagnostics.add_time("total", since());
+  r.diagnostics.add_time("total", clock.elapsed_s());
   if (r.grasps.empty()) {
     r.status = Status::no_result;
     r.message = std::string("shape_primitives: best primitive ") + to_string(fits.front().kind) + " (support " +

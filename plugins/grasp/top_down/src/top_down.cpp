@@ -1,8 +1,8 @@
 #include <top_down/top_down.hpp>
 
 #include <graspbench/parallel_jaw.hpp>
+#include <graspbench/synthesizer_plugin.hpp>
 
-#include <chrono>
 #include <cmath>
 
 namespace top_down {
@@ -37,14 +37,10 @@ void horizontal_basis(const Eigen::Vector3d& up, Eigen::Vector3d* a, Eigen::Vect
 }  // namespace
 
 GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& /*rng: deterministic*/) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const StepClock clock;
   GraspResult r;
   std::vector<Eigen::Vector3d> pts;
-  if (std::string why = read_parallel_jaw_request(request, 3, &pts); !why.empty()) {
-    r.status = Status::invalid_input;
-    r.message = "top_down: " + why;
-    return r;
-  }
+  if (!accept_parallel_jaw_request("top_down", request, 3, &pts, &r)) return r;
   const GripperModel& g = *request.gripper;
   const Support support = support_of(request, pts);
   Eigen::Vector3d a, b;
@@ -98,7 +94,7 @@ GraspResult synthesize(const Config& c, const GraspRequest& request, Rng& /*rng:
                      {"object_height_m", top_h}, {"centre_height_m", support.height_m(centre)}};
     r.grasps.push_back(grasp);
   }
-  r.diagnostics.add_time("total", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  r.diagnostics.add_time("total", clock.elapsed_s());
   if (r.grasps.empty()) {
     r.status = Status::no_result;
     r.message = "top_down: the object's narrowest horizontal extent " + std::to_string(cands.front().width_m) +
