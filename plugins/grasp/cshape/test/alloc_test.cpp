@@ -27,9 +27,7 @@ namespace {
 
 TEST(Allocation, PerCandidateLoopAllocatesNothing) {
   const auto cloud = synthetic::render(synthetic::mug_like(0.55));
-  Model model;
-  const auto g = synthetic::test_dims();
-  model.dims = {g.r1_m, g.r2_m, g.width_m};
+  Model model = synthetic::test_model();
   // The reachability extension runs too: a palm and a table plane under the mug (the scene's
   // bottom is 5 cm below its centre along the up axis).
   model.dims.palm_size_m = Eigen::Vector3d(0.09, 0.07, 0.06);

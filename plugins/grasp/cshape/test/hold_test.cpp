@@ -16,22 +16,8 @@ using graspbench::GraspResult;
 using graspbench::PointCloud;
 using graspbench::Status;
 
-// The test gripper: r1 = 5 cm (a 10 cm opening), r2 = 8 cm, w = 4 cm, no palm.
-GraspResult run(const PointCloud& cloud, const CShapeConfig& config, std::uint64_t seed,
-                const Eigen::Isometry3d& T_world_camera = Eigen::Isometry3d::Identity()) {
-  Model model;
-  model.config = config;
-  const auto g = synthetic::test_gripper();
-  const auto d = synthetic::test_dims();
-  model.dims = {d.r1_m, d.r2_m, d.width_m};
-  Workspace ws;
-  GraspRequest req;
-  req.object_cloud_camera = &cloud;
-  req.gripper = &g;
-  req.T_world_camera = T_world_camera;
-  graspbench::Rng rng(seed);
-  return synthesize(model, ws, req, rng);
-}
+// Runs on the test gripper: r1 = 5 cm (a 10 cm opening), r2 = 8 cm, w = 4 cm, no palm.
+using synthetic::run;
 
 CShapeConfig all_mode() {
   CShapeConfig c;

@@ -18,26 +18,7 @@ using graspbench::GraspResult;
 using graspbench::PointCloud;
 using graspbench::Status;
 
-Model make_model(CShapeConfig config = {}) {
-  Model m;
-  m.config = config;
-  const auto g = synthetic::test_dims();
-  m.dims = {g.r1_m, g.r2_m, g.width_m};
-  return m;
-}
-
-GraspResult run(const PointCloud& cloud, const CShapeConfig& config, std::uint64_t seed,
-                const Eigen::Isometry3d& T_world_camera = Eigen::Isometry3d::Identity()) {
-  Model model = make_model(config);
-  Workspace ws;
-  const auto gripper = synthetic::test_gripper();
-  GraspRequest req;
-  req.object_cloud_camera = &cloud;
-  req.gripper = &gripper;
-  req.T_world_camera = T_world_camera;
-  graspbench::Rng rng(seed);
-  return synthesize(model, ws, req, rng);
-}
+using synthetic::run;
 
 CShapeConfig all_mode() {
   CShapeConfig c;
@@ -52,7 +33,7 @@ CShapeConfig all_mode() {
 TEST(Normals, CylinderNormalsAreRadialAndFaceTheCamera) {
   const auto shapes = synthetic::upright_cylinder(0.03, 0.15, 0.6);
   const PointCloud cloud = synthetic::render(shapes);
-  Model model = make_model();
+  Model model = synthetic::test_model();
   Workspace ws;
   ASSERT_EQ(prepare_points(model, cloud, ws), "");
   compute_downsampled_normals(model, ws, Eigen::Vector3f::Zero());
@@ -235,7 +216,7 @@ TEST(CShape, CandidateThroughTheHiddenBackIsRejectedOnlyWithTheUnseenPart) {
   for (int on = 0; on < 2; ++on) {
     CShapeConfig config;
     config.unseen_enabled = on == 1;
-    Model model = make_model(config);
+    Model model = synthetic::test_model(config);
     Workspace ws;
     ASSERT_EQ(prepare_points(model, cloud, ws), "");
     compute_downsampled_normals(model, ws, Eigen::Vector3f::Zero());
@@ -292,7 +273,7 @@ TEST(CShape, UnseenPartKeepsEveryGraspOutOfTheHiddenBody) {
 TEST(Unseen, RaysStopAtTheTablePlane) {
   const auto shapes = synthetic::upright_cylinder(0.03, 0.15, 0.6);
   const PointCloud cloud = synthetic::render(shapes);
-  Model model = make_model();
+  Model model = synthetic::test_model();
   Workspace ws;
   ASSERT_EQ(prepare_points(model, cloud, ws), "");
   compute_downsampled_normals(model, ws, Eigen::Vector3f::Zero());
@@ -326,7 +307,7 @@ TEST(CShape, CentreMatchesEquationSevenByHand) {
     CShapeConfig config;
     config.centre_method = method;
     config.unseen_enabled = false;
-    Model model = make_model(config);
+    Model model = synthetic::test_model(config);
     Workspace ws;
     for (const auto& o : offsets) ws.geometry.push_back(P + o);  // the cloud Steps 4-7 test
     const Eigen::Vector3f n(0, 0, -1), X(1, 0, 0);
@@ -366,7 +347,7 @@ TEST(CShape, SameSeedGivesTheSameGrasp) {
     EXPECT_EQ(a.grasps[i].metrics, b.grasps[i].metrics);
   }
   // A reused (warm) workspace gives the same numbers as a fresh one.
-  Model model = make_model(sampled);
+  Model model = synthetic::test_model(sampled);
   Workspace ws;
   const auto gripper = synthetic::test_gripper();
   GraspRequest req;

@@ -174,4 +174,25 @@ graspbench::GripperModel test_gripper() {
   return g;
 }
 
+Model test_model(const CShapeConfig& config) {
+  Model m;
+  m.config = config;
+  const CShapeDims d = test_dims();
+  m.dims = {d.r1_m, d.r2_m, d.width_m};
+  return m;
+}
+
+graspbench::GraspResult run(const graspbench::PointCloud& cloud, const CShapeConfig& config, std::uint64_t seed,
+                            const Eigen::Isometry3d& T_world_camera) {
+  Model model = test_model(config);
+  Workspace ws;
+  const graspbench::GripperModel gripper = test_gripper();
+  graspbench::GraspRequest req;
+  req.object_cloud_camera = &cloud;
+  req.gripper = &gripper;
+  req.T_world_camera = T_world_camera;
+  graspbench::Rng rng(seed);
+  return synthesize(model, ws, req, rng);
+}
+
 }  // namespace cshape::synthetic

@@ -3,6 +3,7 @@
 // at the origin of the camera frame (+z forward, +x right, +y down), one point per pixel hit.
 
 #include <cshape/geometry.hpp>
+#include <cshape/synthesizer.hpp>
 
 #include <graspbench/types.hpp>
 
@@ -47,5 +48,11 @@ CShapeDims test_dims();
 /// A typical gripper with that C-shape in its `plugins.cshape` section (Lacquey Fetch-like
 /// numbers of configs/grippers; palm size left at GripperModel's default).
 graspbench::GripperModel test_gripper();
+/// The synthesiser's model of `config` with the test C-shape (test_dims).
+Model test_model(const CShapeConfig& config = {});
+/// Steps 2-8 on `cloud` as the plugin runs them, with test_gripper() and test_model(config), the
+/// Rng seeded with `seed`.
+graspbench::GraspResult run(const graspbench::PointCloud& cloud, const CShapeConfig& config, std::uint64_t seed,
+                            const Eigen::Isometry3d& T_world_camera = Eigen::Isometry3d::Identity());
 
 }  // namespace cshape::synthetic
