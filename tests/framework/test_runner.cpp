@@ -27,13 +27,7 @@ std::string experiment_text(const fs::path& cloud) {
          "    - {plugin: misbehaving_synthesizer, label: throws, params: {mode: throw}}\n";
 }
 
-std::vector<json> read_jsonl(const fs::path& file) {
-  std::vector<json> out;
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) out.push_back(json::parse(line));
-  return out;
-}
+using test::read_jsonl;
 
 class RunnerTest : public ::testing::Test {
  protected:

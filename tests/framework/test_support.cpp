@@ -1,6 +1,7 @@
 #include "test_support.hpp"
 
 #include <graspbench/cloud_io.hpp>
+#include <graspbench/error.hpp>
 #include <graspbench/synthetic.hpp>
 
 #include <array>
@@ -66,6 +67,23 @@ int run_command(const std::string& command, std::string* output) {
 std::string graspbench_exe() {
   return "GRASPBENCH_PLUGIN_PATH=" + std::string(GRASPBENCH_BINARY_DIR) + "/tests/plugins " +
          std::string(GRASPBENCH_BINARY_DIR) + "/bin/graspbench";
+}
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::vector<nlohmann::json> read_jsonl(const fs::path& file) {
+  std::vector<nlohmann::json> out;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) out.push_back(nlohmann::json::parse(line));
+  return out;
 }
 
 }  // namespace graspbench::test

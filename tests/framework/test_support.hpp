@@ -3,8 +3,12 @@
 #include <graspbench/registry.hpp>
 #include <graspbench/types.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
+#include <functional>
 #include <string>
+#include <vector>
 
 namespace graspbench::test {
 
@@ -30,5 +34,9 @@ std::filesystem::path write_table_cloud(const TempDir& dir);
 int run_command(const std::string& command, std::string* output);
 /// The graspbench executable of this build, with the test plugins on its search path.
 std::string graspbench_exe();
+/// What `f` throws as graspbench::Error; "" when it throws none.
+std::string message_of(const std::function<void()>& f);
+/// The records of a JSON-lines file (results.jsonl), one per non-empty line.
+std::vector<nlohmann::json> read_jsonl(const std::filesystem::path& file);
 
 }  // namespace graspbench::test

@@ -21,14 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::message_of;
 
 template <typename T>
 std::string le(T v) {  // little-endian bytes of v (the test host is little-endian: x86-64, arm64)

@@ -27,14 +27,7 @@ std::string random_bytes(std::size_t count, unsigned seed) {
   return bytes;
 }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::message_of;
 
 /// The CLI's answer to an experiment whose sensor replays `cloud`.
 int validate_cloud(const test::TempDir& dir, const fs::path& cloud, std::string* out) {

@@ -34,13 +34,7 @@ std::string mug_experiment(const std::string& grasp, const std::string& checker,
          "  grasp:\n" + grasp + "  checker:" + checker + "\n";
 }
 
-std::vector<json> read_jsonl(const fs::path& file) {
-  std::vector<json> out;
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) out.push_back(json::parse(line));
-  return out;
-}
+using test::read_jsonl;
 
 /// A record without what measures the machine (times) or names the stage (label, id).
 json result_part(json r) {
