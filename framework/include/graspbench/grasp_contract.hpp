@@ -99,6 +99,19 @@ struct GraspContract {
   std::vector<Property> properties;
 };
 
+/// The contract of a synthesiser function over its Config with the defaults above, run as
+/// synthesize_on runs it, the gripper files in `grippers_dir`.
+template <class Config>
+GraspContract function_contract(GraspResult (*synthesize)(const Config&, const GraspRequest&, Rng&), Config config,
+                                std::string grippers_dir) {
+  GraspContract c;
+  c.run = [synthesize, config](const ObjectFrame& f, const GripperModel& g, std::uint64_t seed) {
+    return synthesize_on(synthesize, config, f, g, seed);
+  };
+  c.grippers_dir = std::move(grippers_dir);
+  return c;
+}
+
 inline std::function<double(const GripperModel&)> within_deg(double tol_deg) {
   return [tol_deg](const GripperModel&) { return tol_deg * M_PI / 180.0; };
 }

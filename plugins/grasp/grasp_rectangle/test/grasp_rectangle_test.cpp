@@ -25,11 +25,8 @@ Expect rectangle_fits(const ObjectFrameSpec& spec, const GripperModel& g) {
 }
 
 GraspContract grasp_rectangle_contract() {
-  GraspContract c;
-  c.run = [](const ObjectFrame& f, const GripperModel& g, std::uint64_t seed) {
-    return synthesize_on(&grasp_rectangle::synthesize, grasp_rectangle::Config{}, f, g, seed);
-  };
-  c.grippers_dir = GRASPBENCH_SOURCE_DIR "/configs/grippers";
+  GraspContract c = function_contract(&grasp_rectangle::synthesize, grasp_rectangle::Config{},
+                                      GRASPBENCH_SOURCE_DIR "/configs/grippers");
   c.max_approach_z = -0.999;  // straight down
   // Only rectangles across the 5 cm side have both jaws free at <= 8 cm.
   c.closes.push_back(narrow_box(resolution_rad, [](const Grasp& best, const ObjectFrameSpec& s, const ObjectFrame&,

@@ -18,11 +18,8 @@ Expect edge_pair_fits(const ObjectFrameSpec& spec, const GripperModel& g) {
 }
 
 GraspContract hough_edges_contract() {
-  GraspContract c;
-  c.run = [](const ObjectFrame& f, const GripperModel& g, std::uint64_t seed) {
-    return synthesize_on(&hough_edges::synthesize, hough_edges::Config{}, f, g, seed);
-  };
-  c.grippers_dir = GRASPBENCH_SOURCE_DIR "/configs/grippers";
+  GraspContract c = function_contract(&hough_edges::synthesize, hough_edges::Config{},
+                                      GRASPBENCH_SOURCE_DIR "/configs/grippers");
   c.max_approach_z = -0.999;  // straight down
   // The box outline's parallel edges are 5 cm and 12 cm apart; only the first pair fits.
   c.closes.push_back(narrow_box(within_deg(5.0), [](const Grasp& best, const ObjectFrameSpec& s, const ObjectFrame&,

@@ -30,11 +30,8 @@ ObjectFrameSpec random_flat_or_tall_box(Rng& rng, std::uint64_t) {
 }
 
 GraspContract pca_lei2017_contract() {
-  GraspContract c;
-  c.run = [](const ObjectFrame& f, const GripperModel& g, std::uint64_t seed) {
-    return synthesize_on(&pca_lei2017::synthesize, pca_lei2017::Config{}, f, g, seed);
-  };
-  c.grippers_dir = GRASPBENCH_SOURCE_DIR "/configs/grippers";
+  GraspContract c = function_contract(&pca_lei2017::synthesize, pca_lei2017::Config{},
+                                      GRASPBENCH_SOURCE_DIR "/configs/grippers");
   c.max_approach_z = 1e-9;  // none approaches from below
   c.refusals = {{"robotiq_3f", "", box({0.04, 0.15, 0.02}, 0.0)}};
   c.too_wide = {{"FlatBox10x12x2cm", box({0.10, 0.12, 0.02}, 0.2), ""}};

@@ -19,11 +19,8 @@ Expect fits_across_minor_axis(const ObjectFrameSpec& spec, const GripperModel& g
 }
 
 GraspContract principal_axis_contract() {
-  GraspContract c;
-  c.run = [](const ObjectFrame& f, const GripperModel& g, std::uint64_t seed) {
-    return synthesize_on(&principal_axis::synthesize, principal_axis::Config{}, f, g, seed);
-  };
-  c.grippers_dir = GRASPBENCH_SOURCE_DIR "/configs/grippers";
+  GraspContract c = function_contract(&principal_axis::synthesize, principal_axis::Config{},
+                                      GRASPBENCH_SOURCE_DIR "/configs/grippers");
   c.max_approach_z = -0.999;  // straight down
   // The box's top-view principal axis is its 12 cm side, so the jaw closes across the 5 cm one.
   c.closes.push_back(narrow_box(within_deg(3.0), [](const Grasp& best, const ObjectFrameSpec& s, const ObjectFrame&,

@@ -12,11 +12,8 @@ using namespace graspbench::contract;
 double primitive(const Grasp& g) { return g.metrics.at("primitive"); }
 
 GraspContract shape_primitives_contract() {
-  GraspContract c;
-  c.run = [](const ObjectFrame& f, const GripperModel& g, std::uint64_t seed) {
-    return synthesize_on(&shape_primitives::synthesize, shape_primitives::Config{}, f, g, seed);
-  };
-  c.grippers_dir = GRASPBENCH_SOURCE_DIR "/configs/grippers";
+  GraspContract c = function_contract(&shape_primitives::synthesize, shape_primitives::Config{},
+                                      GRASPBENCH_SOURCE_DIR "/configs/grippers");
   c.refusals = {{"robotiq_2f85", "", ObjectFrameSpec{}}};
   ObjectFrameSpec wide_cylinder;
   wide_cylinder.shape = ObjectFrameSpec::Shape::cylinder;

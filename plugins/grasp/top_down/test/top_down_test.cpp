@@ -18,11 +18,8 @@ Expect fits_across_narrow_side(const ObjectFrameSpec& spec, const GripperModel& 
 }
 
 GraspContract top_down_contract() {
-  GraspContract c;
-  c.run = [](const ObjectFrame& f, const GripperModel& g, std::uint64_t seed) {
-    return synthesize_on(&top_down::synthesize, top_down::Config{}, f, g, seed);
-  };
-  c.grippers_dir = GRASPBENCH_SOURCE_DIR "/configs/grippers";
+  GraspContract c = function_contract(&top_down::synthesize, top_down::Config{},
+                                      GRASPBENCH_SOURCE_DIR "/configs/grippers");
   c.max_approach_z = -0.999;  // straight down
   // The only horizontal direction an 8 cm jaw can close along is across the 5 cm side.
   c.closes.push_back(narrow_box(within_deg(3.0), [](const Grasp& best, const ObjectFrameSpec& s, const ObjectFrame&,
