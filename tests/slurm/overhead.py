@@ -46,6 +46,9 @@ def main() -> None:
     waits = [r["start"] - r["ready"] for r in rows]
     print(f"  scheduler overhead per task: median {statistics.median(waits):.2f} s, "
           f"max {max(waits):.2f} s ({tasks} tasks, {slots} at a time)")
+    n = sum(r["records"] for r in rows)
+    span = ends[-1] - submit
+    print(f"  submitted to last task ended: {span:.1f} s, {n / span:.2f} records/s (before merge and report)")
     print(f"  merge job (afterok): seen running {merge_start - ends[-1]:.1f} s after the last task ended, "
           f"done {merge_end - merge_start:.1f} s later (0.2 s polls)")
 

@@ -9,6 +9,9 @@
 set -euo pipefail
 
 readonly SKIP=77 TASKS=4 EXPERIMENT=experiments/default.yaml
+# Measurements only: GRASPBENCH_SLURM_TRIALS=12 runs 12 trials per scene (60 records) both ways.
+trials=()
+[ -n "${GRASPBENCH_SLURM_TRIALS:-}" ] && trials=(--trials "$GRASPBENCH_SLURM_TRIALS")
 # Every wait is bounded well inside CTest's TIMEOUT (tests/slurm/CMakeLists.txt): CTest ends a
 # test with SIGKILL, which no trap sees, and the daemons would outlive it.
 readonly LOCAL_TIMEOUT_S=120 ARRAY_TIMEOUT_S=180
@@ -103,7 +106,7 @@ cluster_up_s=$(seconds "$t" "$(now)")
 cd "$src"
 t=$(now)
 rc=0
-timeout "$LOCAL_TIMEOUT_S" "$gb" run "$EXPERIMENT" --out "$work/local" --jobs 2 --quiet || rc=$?
+timeout "$LOCAL_TIMEOUT_S" "$gb" run "$EXPERIMENT" ${trials[@]+"${trials[@]}"} --out "$work/local" --jobs 2 --quiet || rc=$?
 local_s=$(seconds "$t" "$(now)")
 # 1: some records are failures (written like any other record); the comparison decides.
 [ "$rc" -le 1 ] || fail "local run of $EXPERIMENT exited $rc"
@@ -112,7 +115,8 @@ records=$(wc -l < "$work/local/results.jsonl")
 # ---- the same experiment through the array ---------------------------------------------------
 array_job="" merge_job=""
 t_submit=$(now)
-submitted=$("$gb" slurm "$EXPERIMENT" --array "$TASKS" --cpus-per-task 1 --out "$work/slurm" --submit) \
+submitted=$("$gb" slurm "$EXPERIMENT" ${trials[@]+"${trials[@]}"} --array "$TASKS" --cpus-per-task 1 \
+  --out "$work/slurm" --submit) \
   || fail "graspbench slurm --submit failed: $submitted"
 t_submitted=$(now)
 echo "$submitted"
