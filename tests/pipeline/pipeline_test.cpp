@@ -278,9 +278,17 @@ std::vector<std::vector<std::string>> csv_without_times(const fs::path& file) {
 
 class ShardTest : public PipelineTest {
  protected:
-  /// Five trials of the mug, two synthesisers: ten records, five trial units.
-  const std::string yaml_ = mug_experiment("    - {plugin: cshape}\n    - {plugin: cshape, label: all, params: {mode: all}}\n",
-                                           " {plugin: bullet_check}", 5);
+  /// Two scenes (mug, can) x three trials x two synthesisers: twelve records, six trial units.
+  const std::string yaml_ = two_scenes(
+      mug_experiment("    - {plugin: cshape}\n    - {plugin: cshape, label: all, params: {mode: all}}\n",
+                     " {plugin: bullet_check}", 3));
+
+  static std::string two_scenes(std::string yaml) {
+    const std::string mug = "/objects/mug/object.yaml}\n";
+    const auto at = yaml.find(mug) + mug.size();
+    return yaml.insert(at, "  - {file: " + kSource + "/objects/scenes/table_single.yaml, object: " + kSource +
+                               "/objects/can/object.yaml}\n");
+  }
 
   fs::path run_part(const std::string& name, std::optional<Shard> shard, std::optional<std::uint64_t> seed = {},
                     bool resume = false) {
@@ -341,14 +349,14 @@ TEST_F(ShardTest, PartsHoldDisjointTrialsAndMergeIntoTheUnshardedRun) {
       EXPECT_TRUE(seen.insert(r["id"].get<std::string>()).second) << r["id"] << " ran in two parts";
     }
   }
-  EXPECT_EQ(seen.size(), 10u);
+  EXPECT_EQ(seen.size(), 12u);
 
   MergeOptions options;
   options.out_dir = dir_.path() / "merged";
   const MergeSummary s = merge_results(parts, registry_, options);
   EXPECT_TRUE(s.complete());
-  EXPECT_EQ(s.records_expected, 10);
-  EXPECT_EQ(s.records_written, 10);
+  EXPECT_EQ(s.records_expected, 12);
+  EXPECT_EQ(s.records_written, 12);
   EXPECT_TRUE(s.duplicates.empty() && s.shards_absent.empty());
 
   const auto differences = compare_results_folders(options.out_dir, full);
@@ -359,10 +367,11 @@ TEST_F(ShardTest, PartsHoldDisjointTrialsAndMergeIntoTheUnshardedRun) {
   // The unsharded order: scene, then trial, then synthesiser.
   std::vector<std::string> order;
   for (const auto& r : read_jsonl(options.out_dir / "results.jsonl")) order.push_back(r["id"].get<std::string>());
-  ASSERT_EQ(order.size(), 10u);
+  ASSERT_EQ(order.size(), 12u);
   EXPECT_EQ(order[0], "table_single+mug.t0.cshape");
   EXPECT_EQ(order[1], "table_single+mug.t0.all");
-  EXPECT_EQ(order[9], "table_single+mug.t4.all");
+  EXPECT_EQ(order[6], "table_single+can.t0.cshape");
+  EXPECT_EQ(order[11], "table_single+can.t2.all");
   EXPECT_EQ(load_run_info(options.out_dir).value("shard", ""), "") << "the merged folder is no shard";
 }
 
@@ -383,7 +392,7 @@ TEST_F(ShardTest, MergeRefusesAnotherSeedAndReportsMissingDuplicateAndConflictin
   fs::copy(a, copy, fs::copy_options::recursive);
   fs::remove(copy / ".lock");
   auto records = read_jsonl(copy / "results.jsonl");
-  ASSERT_EQ(records.size(), 6u);  // trials 0, 2, 4 x two synthesisers
+  ASSERT_EQ(records.size(), 6u);  // units 0, 2, 4 (mug t0, mug t2, can t1) x two synthesisers
   records[0]["status"] = "error";
   std::ofstream(copy / "results.jsonl") << [&] {
     std::string text;
@@ -393,7 +402,7 @@ TEST_F(ShardTest, MergeRefusesAnotherSeedAndReportsMissingDuplicateAndConflictin
   const MergeSummary s = merge_results({a, copy}, registry_, options);
   EXPECT_FALSE(s.complete());
   EXPECT_EQ(s.shards_absent, (std::vector<std::string>{"2/2"}));
-  EXPECT_EQ(s.missing.size(), 4u);  // trials 1, 3 x two synthesisers
+  EXPECT_EQ(s.missing.size(), 6u);  // units 1, 3, 5 x two synthesisers
   EXPECT_EQ(s.duplicates.size(), 5u);
   ASSERT_EQ(s.conflicts.size(), 1u);
   EXPECT_NE(s.conflicts[0].find("status"), std::string::npos) << s.conflicts[0];

@@ -12,6 +12,7 @@
 #include <functional>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 namespace graspbench {
 
@@ -249,10 +250,45 @@ void write_markdown(const Experiment& e, const report::ResultsModel& m, const Te
   write_file_atomic(file, md.str());
 }
 
+/// What the summaries read of a record: its top-level values and each stage's time. Kept alone,
+/// so a folder of 10^6 records (a merged sweep) is summarised in a few hundred MB, not tens of GB.
+json summary_fields(json&& r) {
+  json kept = json::object();
+  for (auto& [key, value] : r.items()) {
+    if (!value.is_structured()) kept[key] = std::move(value);
+  }
+  if (r.contains("stages") && r["stages"].is_object()) {
+    for (const auto& [stage, details] : r["stages"].items()) {
+      if (details.is_object() && details.contains("time_s")) kept["stages"][stage]["time_s"] = details["time_s"];
+    }
+  }
+  return kept;
+}
+
+/// Records in the experiment's order (scene, trial, synthesiser), whatever order the workers
+/// finished in: the tables' rows then come out the same for every --jobs, shard split and merge.
+void sort_in_experiment_order(const Experiment& e, std::vector<json>& records) {
+  std::map<std::string, std::size_t> scene_rank, synthesizer_rank;
+  for (std::size_t i = 0; i < e.scenes.size(); ++i) scene_rank.emplace(e.scenes[i].label, i);
+  for (std::size_t i = 0; i < e.grasp.size(); ++i) synthesizer_rank.emplace(e.grasp[i].label, i);
+  auto rank = [](const std::map<std::string, std::size_t>& ranks, const std::string& name) {
+    const auto it = ranks.find(name);
+    return it == ranks.end() ? ranks.size() : it->second;
+  };
+  auto key = [&](const json& r) {
+    return std::make_tuple(rank(scene_rank, r.value("scene", "")), r.value("trial", 0),
+                           rank(synthesizer_rank, r.value("synthesizer", "")));
+  };
+  std::stable_sort(records.begin(), records.end(), [&](const json& a, const json& b) { return key(a) < key(b); });
+}
+
 }  // namespace
 
 void write_summaries(const Experiment& e, const fs::path& out_dir) {
-  const std::vector<json> records = detail::read_results(out_dir / "results.jsonl", false);
+  std::vector<json> records;
+  detail::for_each_result(out_dir / "results.jsonl",
+                          [&](json&& r, const detail::ResultLocation&) { records.push_back(summary_fields(std::move(r))); });
+  sort_in_experiment_order(e, records);
   const report::ResultsModel model = report::build_model(records);
   const TextTable details = details_table(e, records);
   headline_table(model, true).csv(out_dir / "summary.csv");

@@ -7,6 +7,8 @@
 #include <graspbench/pipeline.hpp>
 #include <graspbench/safe_io.hpp>
 
+#include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -47,13 +49,12 @@ std::string record_id_of(const Json& r) {
   return record_id(r.value("scene", "-"), r.value("trial", -1), r.value("synthesizer", "-"));
 }
 
-/// One folder's records in file order, read strictly (a damaged line before the last is an Error
-/// naming it; a torn last line, a crash mid-write, is left out).
-std::vector<Json> folder_records(const fs::path& dir) {
+/// A folder's results.jsonl, which must exist.
+fs::path results_file_of(const fs::path& dir) {
   const fs::path file = dir / "results.jsonl";
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw Error(file.string() + ": not found (a folder written by `graspbench run` has one)");
-  return detail::read_results(file, false);
+  return file;
 }
 
 /// The run descriptions of the folders, refusing folders that cannot be parts of one run.
@@ -125,48 +126,123 @@ std::vector<std::string> absent_shards(const std::vector<Json>& infos) {
   return absent;
 }
 
-struct Collected {
-  std::map<std::string, Json> records;
-  std::map<std::string, fs::path> folder;  ///< where each kept record came from
-};
-
-/// Every folder's records by id; the first copy of an id is kept, later ones are duplicates
-/// (same content, timings aside) or conflicts.
-Collected collect(const std::vector<fs::path>& dirs, const std::set<std::string>& expected, MergeSummary* summary) {
-  Collected c;
-  for (const auto& d : dirs) {
-    for (const Json& r : folder_records(d)) {
-      const std::string id = record_id_of(r);
-      if (!expected.count(id)) {
-        summary->unexpected.push_back(id + " (in " + d.string() + ")");
-        continue;
-      }
-      const auto it = c.records.find(id);
-      if (it == c.records.end()) {
-        c.records[id] = r;
-        c.folder[id] = d;
-        continue;
-      }
-      const auto diff = record_differences(it->second, r, c.folder[id].string(), d.string());
-      if (diff.empty()) {
-        summary->duplicates.push_back(id + " (in " + c.folder[id].string() + " and " + d.string() + ")");
-      } else {
-        summary->conflicts.push_back(id + ": " + diff.front());
-      }
-    }
+/// A record without the fields that measure the machine, for comparing content.
+Json without_timings(const Json& j) {
+  if (j.is_object()) {
+    Json out = Json::object();
+    for (const auto& [key, value] : j.items())
+      if (!is_timing_field(key)) out[key] = without_timings(value);
+    return out;
   }
-  return c;
+  if (j.is_array()) {
+    Json out = Json::array();
+    for (const auto& v : j) out.push_back(without_timings(v));
+    return out;
+  }
+  return j;
 }
 
-void copy_artifacts(const Collected& c, const fs::path& out_dir) {
-  for (const auto& [id, from] : c.folder) {
-    const fs::path source = from / "records" / id;
+/// The line of results.jsonl starting at byte `offset`.
+std::string line_at(std::ifstream& in, std::uintmax_t offset) {
+  in.clear();
+  in.seekg(static_cast<std::streamoff>(offset));
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+/// Where the kept copy of each record is: the merge holds ids and offsets, never the records, so
+/// a sweep of 10^6 records merges in little memory.
+struct Held {
+  std::size_t folder = 0;
+  std::uintmax_t offset = 0;
+  std::size_t content_hash = 0;
+};
+
+struct Collected {
+  std::map<std::string, Held> records;
+};
+
+class Collector {
+ public:
+  Collector(const std::vector<fs::path>& dirs, const std::set<std::string>& expected, MergeSummary* summary)
+      : dirs_(dirs), expected_(expected), summary_(summary) {}
+
+  /// Every folder's records by id; the first copy of an id is kept, later ones are duplicates
+  /// (same content, timings aside) or conflicts.
+  Collected run() {
+    Collected c;
+    for (std::size_t f = 0; f < dirs_.size(); ++f) {
+      detail::for_each_result(results_file_of(dirs_[f]), [&](Json&& r, const detail::ResultLocation& at) { take(c, f, r, at.offset); });
+    }
+    return c;
+  }
+
+ private:
+  void take(Collected& c, std::size_t f, const Json& r, std::uintmax_t offset) {
+    const std::string id = record_id_of(r);
+    if (!expected_.count(id)) {
+      summary_->unexpected.push_back(id + " (in " + dirs_[f].string() + ")");
+      return;
+    }
+    const Held now{f, offset, std::hash<std::string>{}(without_timings(r).dump())};
+    const auto [it, inserted] = c.records.emplace(id, now);
+    if (inserted) return;
+    const fs::path& first = dirs_[it->second.folder];
+    if (it->second.content_hash == now.content_hash) {
+      summary_->duplicates.push_back(id + " (in " + first.string() + " and " + dirs_[f].string() + ")");
+      return;
+    }
+    std::ifstream in(first / "results.jsonl", std::ios::binary);
+    const auto diff = record_differences(Json::parse(line_at(in, it->second.offset)), r, first.string(), dirs_[f].string());
+    summary_->conflicts.push_back(id + ": " + (diff.empty() ? std::string("differs") : diff.front()));
+  }
+
+  const std::vector<fs::path>& dirs_;
+  const std::set<std::string>& expected_;
+  MergeSummary* summary_;
+};
+
+void copy_artifacts(const std::vector<fs::path>& dirs, const Collected& c, const fs::path& out_dir) {
+  for (const auto& [id, held] : c.records) {
+    const fs::path source = dirs[held.folder] / "records" / id;
     std::error_code ec;
     if (!fs::is_directory(source, ec)) continue;
     fs::create_directories(out_dir / "records", ec);
     fs::copy(source, out_dir / "records" / id, fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
     if (ec) throw IoError((out_dir / "records" / id).string() + ": copying the record's artifacts failed: " + ec.message());
   }
+}
+
+/// results.jsonl in the unsharded order, each record's line copied as its folder has it, written
+/// to a temporary file and renamed, so the folder never holds half a merge.
+int write_merged_results(const std::vector<fs::path>& dirs, const std::vector<std::string>& order, const Collected& c,
+                         const fs::path& file) {
+  std::vector<std::ifstream> inputs;
+  for (const auto& d : dirs) inputs.emplace_back(d / "results.jsonl", std::ios::binary);
+  const fs::path temporary = file.string() + ".merging";
+  std::error_code ec;
+  fs::remove(temporary, ec);
+  int written = 0;
+  {
+    AppendFile out(temporary);
+    std::string chunk;
+    for (const auto& id : order) {
+      const auto it = c.records.find(id);
+      if (it == c.records.end()) continue;
+      chunk += line_at(inputs[it->second.folder], it->second.offset) + '\n';
+      ++written;
+      if (chunk.size() > (1u << 20)) {
+        out.append(chunk);
+        chunk.clear();
+      }
+    }
+    out.append(chunk);
+    out.sync();
+  }
+  fs::rename(temporary, file, ec);
+  if (ec) throw IoError(file.string() + ": renaming the merged results into place failed: " + ec.message());
+  return written;
 }
 
 Json merge_report(const std::vector<fs::path>& dirs, const MergeSummary& s) {
@@ -190,20 +266,13 @@ void write_merged_folder(const std::vector<fs::path>& dirs, const Json& info, co
   if (fs::exists(summary->results_file, ec) && !options.overwrite) {
     throw ResultsExistError(summary->results_file.string() + " already exists: pass --overwrite to replace it");
   }
-  std::string lines;
-  for (const auto& id : order) {
-    const auto it = c.records.find(id);
-    if (it == c.records.end()) continue;
-    lines += json_line(it->second) + '\n';
-    ++summary->records_written;
-  }
   Json unsharded = info;
   unsharded.erase("shard");
   write_file_atomic(out / "experiment_hash.json", json_pretty(unsharded) + "\n");
   write_file_atomic(out / "experiment.yaml",
                     read_input_file(dirs.front() / "experiment.yaml", "experiment copy", std::uintmax_t(1) << 26));
-  copy_artifacts(c, out);
-  write_file_atomic(summary->results_file, lines);
+  copy_artifacts(dirs, c, out);
+  summary->records_written = write_merged_results(dirs, order, c, summary->results_file);
   write_summaries(e, out);
   write_file_atomic(out / "merge.json", json_pretty(merge_report(dirs, *summary)) + "\n");
 }
@@ -230,26 +299,26 @@ std::vector<std::string> compare_results_folders(const fs::path& a, const fs::pa
     out.push_back("experiment_hash: " + a.string() + " " + info_a.value("hash", "?") + ", " + b.string() + " " +
                   info_b.value("hash", "?"));
   }
-  auto by_id = [&](const fs::path& dir) {
-    std::map<std::string, Json> records;
-    for (const Json& r : folder_records(dir)) {
-      const std::string id = record_id_of(r);
-      if (records.count(id)) out.push_back(id + ": held twice in " + dir.string());
-      records[id] = r;
-    }
-    return records;
-  };
-  const auto records_a = by_id(a), records_b = by_id(b);
-  for (const auto& [id, r] : records_a) {
-    const auto it = records_b.find(id);
-    if (it == records_b.end()) {
+  // B by id and offset, then A streamed against it: one record of each in memory at a time.
+  std::map<std::string, std::uintmax_t> in_b;
+  detail::for_each_result(results_file_of(b), [&](Json&& r, const detail::ResultLocation& at) {
+    if (!in_b.emplace(record_id_of(r), at.offset).second) out.push_back(record_id_of(r) + ": held twice in " + b.string());
+  });
+  std::set<std::string> seen_in_a;
+  std::ifstream b_lines(results_file_of(b), std::ios::binary);
+  detail::for_each_result(results_file_of(a), [&](Json&& r, const detail::ResultLocation&) {
+    const std::string id = record_id_of(r);
+    if (!seen_in_a.insert(id).second) out.push_back(id + ": held twice in " + a.string());
+    const auto it = in_b.find(id);
+    if (it == in_b.end()) {
       out.push_back(id + ": only in " + a.string());
-      continue;
+      return;
     }
-    for (const auto& d : record_differences(r, it->second, a.string(), b.string())) out.push_back(id + ": " + d);
-  }
-  for (const auto& [id, r] : records_b)
-    if (!records_a.count(id)) out.push_back(id + ": only in " + b.string());
+    for (const auto& d : record_differences(r, Json::parse(line_at(b_lines, it->second)), a.string(), b.string()))
+      out.push_back(id + ": " + d);
+  });
+  for (const auto& [id, offset] : in_b)
+    if (!seen_in_a.count(id)) out.push_back(id + ": only in " + b.string());
   return out;
 }
 
@@ -268,7 +337,8 @@ MergeSummary merge_results(const std::vector<fs::path>& dirs, const Registry& re
   summary.folders = static_cast<int>(dirs.size());
   summary.records_expected = static_cast<int>(order.size());
   summary.shards_absent = absent_shards(infos);
-  const Collected c = collect(dirs, std::set<std::string>(order.begin(), order.end()), &summary);
+  const std::set<std::string> expected(order.begin(), order.end());
+  const Collected c = Collector(dirs, expected, &summary).run();
   for (const auto& id : order)
     if (!c.records.count(id)) summary.missing.push_back(id);
   write_merged_folder(dirs, infos.front(), e, order, c, options, &summary);

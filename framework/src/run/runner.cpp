@@ -44,58 +44,55 @@ std::string record_key(const json& r) {
 }
 
 namespace {
-/// One parsed line of results.jsonl, or why it is not a record.
-struct ResultLine {
-  int number = 0;  ///< 1-based line number in the file
-  std::string text;
-  std::optional<json> record;
-  std::string problem;
-};
-
-std::vector<ResultLine> parse_result_lines(const fs::path& file) {
-  std::vector<ResultLine> lines;
-  std::ifstream in(file);
-  std::string text;
-  for (int number = 1; std::getline(in, text); ++number) {
-    if (text.empty()) continue;
-    ResultLine line{number, text, std::nullopt, ""};
-    try {
-      json record = json::parse(text);
-      if (record.is_object()) line.record = std::move(record);
-      else line.problem = "is not a JSON object";
-    } catch (const json::exception& e) {
-      line.problem = "is not valid JSON (" + std::string(e.what()) + ")";
-    }
-    lines.push_back(std::move(line));
+/// Why a line of results.jsonl is not a record ("" when it is one, parsed into `record`).
+std::string parse_result_line(const std::string& text, json* record) {
+  try {
+    *record = json::parse(text);
+    return record->is_object() ? "" : "is not a JSON object";
+  } catch (const json::exception& e) {
+    return "is not valid JSON (" + std::string(e.what()) + ")";
   }
-  if (in.bad()) throw IoError(os_error(file, "reading"));
-  return lines;
 }
 }  // namespace
 
-std::vector<json> read_results(const fs::path& file, bool repair) {
+ResultsScan for_each_result(const fs::path& file, const std::function<void(json&&, const ResultLocation&)>& take) {
+  ResultsScan scan;
   std::error_code ec;
-  if (!fs::exists(file, ec)) return {};
+  if (!fs::exists(file, ec)) return scan;
   check_input_file(file, "results file", std::uintmax_t(1) << 40);
-  const std::vector<ResultLine> lines = parse_result_lines(file);
-  std::vector<json> records;
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    if (lines[i].record) {
-      records.push_back(*lines[i].record);
-      continue;
-    }
+  std::ifstream in(file, std::ios::binary);
+  std::string text, problem;
+  ResultLocation bad;
+  for (ResultLocation at{1, 0}; std::getline(in, text); ++at.line, at.offset = static_cast<std::uintmax_t>(in.tellg())) {
+    if (text.empty()) continue;
     // Only the last line can be torn by a crash mid-write; damage elsewhere is not ours to drop.
-    if (i + 1 < lines.size()) {
-      throw Error(file.string() + ":" + std::to_string(lines[i].number) + ": record " + lines[i].problem +
+    if (!problem.empty()) {
+      throw Error(file.string() + ":" + std::to_string(bad.line) + ": record " + problem +
                   "; the file is damaged: repair or delete that line, or start again with --overwrite");
     }
-    if (repair) {
-      std::string kept;
-      for (std::size_t k = 0; k + 1 < lines.size(); ++k) kept += lines[k].text + '\n';
-      write_file_atomic(file, kept);
-      std::cerr << "graspbench: " << file.string() << ":" << lines[i].number
-                << ": dropped a torn last record (a run was interrupted while writing it)\n";
+    json record;
+    problem = parse_result_line(text, &record);
+    if (problem.empty()) {
+      take(std::move(record), at);
+    } else {
+      bad = at;
     }
+    if (in.eof()) break;
+  }
+  if (in.bad()) throw IoError(os_error(file, "reading"));
+  if (!problem.empty()) scan.torn_last = bad;
+  return scan;
+}
+
+std::vector<json> read_results(const fs::path& file, bool repair) {
+  std::vector<json> records;
+  const ResultsScan scan = for_each_result(file, [&](json&& r, const ResultLocation&) { records.push_back(std::move(r)); });
+  if (scan.torn_last && repair) {
+    std::error_code ec;
+    fs::resize_file(file, scan.torn_last->offset, ec);
+    if (ec) throw IoError(file.string() + ": cutting off the torn last record failed: " + ec.message());
+    std::cerr << "graspbench: " << file.string() << ":" << scan.torn_last->line
+              << ": dropped a torn last record (a run was interrupted while writing it)\n";
   }
   return records;
 }

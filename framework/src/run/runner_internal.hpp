@@ -6,6 +6,8 @@
 #include <graspbench/worker.hpp>
 
 #include <chrono>
+#include <functional>
+#include <optional>
 #include <memory>
 #include <set>
 #include <string>
@@ -48,7 +50,21 @@ void run_trial(const Experiment& experiment, std::uint64_t seed, const PipelineP
 json failure_record(const json& partial, const std::string& stage, const std::string& status,
                     const std::string& message);
 
-/// Reads results.jsonl; drops a torn last line (a crash mid-write) by rewriting the file.
+/// Where a record stands in results.jsonl.
+struct ResultLocation {
+  int line = 0;                ///< 1-based
+  std::uintmax_t offset = 0;   ///< byte offset of the line's start
+};
+struct ResultsScan {
+  std::optional<ResultLocation> torn_last;  ///< a last line that is no record (a crash mid-write)
+};
+/// Streams the records of results.jsonl to `take` in file order, holding one at a time (folders
+/// of 10^6 records). A line that is no record before the last is an Error naming its line
+/// number; a bad last line is left out and reported in the result.
+ResultsScan for_each_result(const std::filesystem::path& file,
+                            const std::function<void(json&&, const ResultLocation&)>& take);
+
+/// Reads results.jsonl; drops a torn last line (a crash mid-write) by cutting the file before it.
 /// A corrupt line before the last is an Error naming its line number.
 std::vector<json> read_results(const std::filesystem::path& file, bool repair);
 /// Refuses to resume into results of another experiment or seed (the records carry both).
