@@ -13,7 +13,8 @@ namespace {
 
 const char* const kSlurmUsage =
     "usage: graspbench slurm EXP.yaml --array N --out DIR [--partition P] [--time T]\n"
-    "                        [--cpus-per-task C] [--mem M] [--seed S] [--trials T] [--submit]\n\n"
+    "                        [--cpus-per-task C] [--mem M] [--merge-mem M] [--seed S] [--trials T]\n"
+    "                        [--submit]\n\n"
     "Writes DIR/slurm/array.sbatch, a job array of N tasks in which task K runs\n"
     "`graspbench run EXP --shard K/N --jobs $SLURM_CPUS_PER_TASK --resume` into DIR/shards/K (a\n"
     "requeued task resumes its shard), and DIR/slurm/merge.sbatch, which merges the shards into DIR\n"
@@ -25,6 +26,8 @@ const char* const kSlurmUsage =
     "  --time T           time limit per task, Slurm's format, e.g. 2:00:00\n"
     "  --cpus-per-task C  cores per task, each task's --jobs (default 1)\n"
     "  --mem M            memory per task, Slurm's format, e.g. 4G\n"
+    "  --merge-mem M      memory for the merge job, whose HTML report holds every record\n"
+    "                     (about 40 KB a record on compare_grasping.yaml; docs/cluster.md)\n"
     "  --seed S, --trials T  passed to every task's run\n"
     "  --submit           submit the array, then the merge job with --dependency=afterok on it,\n"
     "                     with sbatch from PATH, and print both job ids\n\n"
@@ -43,6 +46,7 @@ SlurmOptions slurm_options(const Args& args) {
   o.partition = args.value("--partition");
   o.time_limit = args.value("--time");
   o.memory = args.value("--mem");
+  o.merge_memory = args.value("--merge-mem");
   if (args.has("--seed")) o.seed = static_cast<std::uint64_t>(args.non_negative("--seed", 0));
   if (args.has("--trials")) {
     const long long trials = args.integer("--trials", 1);
@@ -53,7 +57,8 @@ SlurmOptions slurm_options(const Args& args) {
 }
 
 int slurm(const std::vector<std::string>& argv) {
-  const Args args(argv, {"--array", "--out", "--partition", "--time", "--cpus-per-task", "--mem", "--seed", "--trials"},
+  const Args args(argv, {"--array", "--out", "--partition", "--time", "--cpus-per-task", "--mem", "--merge-mem", "--seed",
+                   "--trials"},
                   {"--submit"});
   if (args.positional().size() != 1) throw UsageError("expected one experiment file");
   if (!args.has("--array")) throw UsageError("--array N is required");

@@ -433,6 +433,7 @@ TEST(SlurmScripts, TheArrayRunsOneShardPerTaskAndTheMergeWaitsForAll) {
   o.cpus_per_task = 2;
   o.time_limit = "1:00:00";
   o.seed = 7;
+  o.merge_memory = "12G";
   const SlurmScripts scripts = write_slurm_scripts(o);
   std::ifstream array_in(scripts.array_script), merge_in(scripts.merge_script);
   const std::string array((std::istreambuf_iterator<char>(array_in)), {});
@@ -443,6 +444,8 @@ TEST(SlurmScripts, TheArrayRunsOneShardPerTaskAndTheMergeWaitsForAll) {
   EXPECT_NE(array.find("--shard \"$k/4\" --jobs \"$jobs\""), std::string::npos) << array;
   EXPECT_NE(array.find("--resume --seed 7"), std::string::npos) << array;
   EXPECT_NE(merge.find(" merge \"${shards[@]}\" --out "), std::string::npos) << merge;
+  EXPECT_NE(merge.find("#SBATCH --mem=12G\n"), std::string::npos) << merge;
+  EXPECT_EQ(array.find("--mem"), std::string::npos) << "the tasks' memory was not asked for";
   for (const auto& f : {scripts.array_script, scripts.merge_script}) {
     EXPECT_EQ(std::system(("bash -n '" + f.string() + "'").c_str()), 0) << f << " is not valid bash";
   }

@@ -19,6 +19,7 @@ struct SlurmOptions {
   std::string partition;                  ///< empty: the cluster's default
   std::string time_limit;                 ///< per task, Slurm's format (e.g. 2:00:00); empty: default
   std::string memory;                     ///< per task, Slurm's format (e.g. 4G); empty: default
+  std::string merge_memory;               ///< for the merge job (its report holds every record)
   std::optional<std::uint64_t> seed;      ///< passed to every task's run
   std::optional<int> trials;              ///< passed to every task's run
   std::filesystem::path graspbench_exe;   ///< the program the tasks run (this one by default)

@@ -94,7 +94,8 @@ std::string merge_script(const SlurmOptions& o) {
     << "#SBATCH --cpus-per-task=1\n"
     << "#SBATCH --ntasks=1\n"
     << "#SBATCH --output=" << (o.out_dir / "slurm" / "logs" / "merge.out").string() << "\n"
-    << common_directives(o) << "set -euo pipefail\n"
+    << common_directives(o) << (o.merge_memory.empty() ? "" : "#SBATCH --mem=" + o.merge_memory + "\n")
+    << "set -euo pipefail\n"
     << "shards=()\n"
     << "for k in $(seq 1 " << o.array_tasks << "); do shards+=(" << shell_quote((o.out_dir / "shards").string())
     << "/\"$k\"); done\n"
@@ -153,6 +154,7 @@ SlurmScripts write_slurm_scripts(SlurmOptions o) {
   check_directive_value("--partition", o.partition);
   check_directive_value("--time", o.time_limit);
   check_directive_value("--mem", o.memory);
+  check_directive_value("--merge-mem", o.merge_memory);
   check_directive_value("job name", o.job_name);
   o.experiment_file = fs::absolute(o.experiment_file).lexically_normal();
   o.out_dir = fs::absolute(o.out_dir).lexically_normal();
