@@ -409,6 +409,20 @@ TEST_F(ShardTest, MergeRefusesAnotherSeedAndReportsMissingDuplicateAndConflictin
   EXPECT_EQ(s.records_written, 6);
   // Merging again over the merged folder needs --overwrite.
   EXPECT_THROW(merge_results({a, copy}, registry_, options), ResultsExistError);
+  // An experiment file changed since the parts ran: its records are not these records.
+  dir_.write("sharded.yaml", yaml_ + "  # edited\n");
+  options.overwrite = true;
+  EXPECT_NO_THROW(merge_results({a, copy}, registry_, options)) << "a comment changes no record";
+  std::string changed = yaml_;
+  changed.replace(changed.find("label: all, params: {mode: all}"), 31, "label: all, params: {mode: first}");
+  dir_.write("sharded.yaml", changed);
+  try {
+    merge_results({a, copy}, registry_, options);
+    FAIL() << "merged the records of an experiment file changed since";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("changed since the run"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("pipeline.grasp.all"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(ShardTest, APartResumesOnlyAsTheSamePart) {

@@ -7,6 +7,7 @@
 #include <graspbench/error.hpp>
 #include <graspbench/json_io.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -14,6 +15,13 @@
 namespace graspbench {
 
 class Registry;
+struct Experiment;
+
+/// The experiment file a results folder's run description names (`info`, load_run_info), loaded;
+/// an Error "<file> changed since the run, so <purpose>:" listing each changed part when it no
+/// longer hashes as recorded with `seed`.
+Experiment load_unchanged_experiment(const Json& info, std::uint64_t seed, const Registry& registry,
+                                     const std::string& purpose);
 
 /// Fields that measure the machine, not the result (time_s, wall_time_s, *_time_s, ...).
 bool is_timing_field(const std::string& key);
@@ -28,7 +36,8 @@ std::vector<std::string> record_differences(const Json& a, const Json& b, const 
 std::vector<std::string> compare_results_folders(const std::filesystem::path& a, const std::filesystem::path& b);
 
 /// Thrown when folders given to merge_results come from different experiments (hash, seed,
-/// trial count or shard count differ) or the experiment file changed since they were run.
+/// trial count or shard count differ). An experiment file changed since the folders were run is
+/// an Error from load_unchanged_experiment.
 struct MergeMismatchError : Error {
   using Error::Error;
 };

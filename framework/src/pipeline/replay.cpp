@@ -51,16 +51,8 @@ ReplayResult replay_record(const fs::path& results_dir, const std::string& id, c
   ReplayResult result;
   result.stored = find_record(results_dir / "results.jsonl", id);
   const fs::path experiment_file = info["experiment_file"].get<std::string>();
-  const Experiment e = load_experiment(experiment_file, registry);
   const std::uint64_t seed = result.stored.value("seed", std::uint64_t{0});
-  ExperimentFingerprint recorded;
-  for (const auto& [key, value] : info["parts"].items()) recorded.parts[key] = value.get<std::string>();
-  const std::vector<std::string> changed = fingerprint(e, seed).differences(recorded);
-  if (!changed.empty()) {
-    std::string text = experiment_file.string() + " changed since the run, so the record cannot be replayed:";
-    for (const auto& c : changed) text += "\n  " + c;
-    throw Error(text);
-  }
+  const Experiment e = load_unchanged_experiment(info, seed, registry, "the record cannot be replayed");
 
   TrialId trial;
   trial.seed = seed;

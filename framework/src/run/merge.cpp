@@ -82,22 +82,6 @@ std::vector<Json> matching_run_infos(const std::vector<fs::path>& dirs) {
   return infos;
 }
 
-/// The experiment the folders name, refused when its file changed since they were run.
-Experiment load_recorded_experiment(const Json& info, const Registry& registry) {
-  const fs::path file = info["experiment_file"].get<std::string>();
-  Experiment e = load_experiment(file, registry);
-  ExperimentFingerprint recorded;
-  for (const auto& [key, value] : info["parts"].items()) recorded.parts[key] = value.get<std::string>();
-  const std::uint64_t seed = std::stoull(recorded.parts.count("seed") ? recorded.parts.at("seed") : "0");
-  const std::vector<std::string> changed = fingerprint(e, seed).differences(recorded);
-  if (!changed.empty()) {
-    std::string text = file.string() + " changed since the folders were run, so their records cannot be merged:";
-    for (const auto& c : changed) text += "\n  " + c;
-    throw MergeMismatchError(text);
-  }
-  return e;
-}
-
 /// Every record id of the experiment in the unsharded run's order (scene, trial, synthesiser).
 std::vector<std::string> expected_ids(const Experiment& e, int trials) {
   std::vector<std::string> ids;
@@ -279,6 +263,19 @@ void write_merged_folder(const std::vector<fs::path>& dirs, const Json& info, co
 
 }  // namespace
 
+Experiment load_unchanged_experiment(const Json& info, std::uint64_t seed, const Registry& registry,
+                                     const std::string& purpose) {
+  const fs::path file = info["experiment_file"].get<std::string>();
+  Experiment e = load_experiment(file, registry);
+  ExperimentFingerprint recorded;
+  for (const auto& [key, value] : info["parts"].items()) recorded.parts[key] = value.get<std::string>();
+  const std::vector<std::string> changed = fingerprint(e, seed).differences(recorded);
+  if (changed.empty()) return e;
+  std::string text = file.string() + " changed since the run, so " + purpose + ":";
+  for (const auto& c : changed) text += "\n  " + c;
+  throw Error(text);
+}
+
 bool is_timing_field(const std::string& key) {
   return key == "time_s" || key == "wall_time_s" || key == "step_times_s" || key == "planning_time_s" ||
          key == "simplification_time_s" ||
@@ -331,7 +328,9 @@ MergeSummary merge_results(const std::vector<fs::path>& dirs, const Registry& re
     }
   }
   const std::vector<Json> infos = matching_run_infos(dirs);
-  const Experiment e = load_recorded_experiment(infos.front(), registry);
+  const std::string seed = infos.front()["parts"].value("seed", "0");
+  const Experiment e = load_unchanged_experiment(infos.front(), std::stoull(seed), registry,
+                                                 "the folders' records cannot be merged");
   const std::vector<std::string> order = expected_ids(e, infos.front().value("trials", e.trials));
   MergeSummary summary;
   summary.folders = static_cast<int>(dirs.size());
