@@ -9,7 +9,10 @@ src=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$src/build-asan}
 jobs=${JOBS:-2}
 t0=$(date +%s)
+# -O1, as the sanitizers' authors advise: instrumented -O3 (Release) took 90 s for merge.cpp on
+# the loaded 2 cores, -O1 35 s, with the same checks.
 cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DGRASPBENCH_SANITIZE=address,undefined \
+      -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DCMAKE_C_FLAGS_RELEASE="-O1 -DNDEBUG" \
       -DGRASPBENCH_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j"$jobs"
 t1=$(date +%s)
