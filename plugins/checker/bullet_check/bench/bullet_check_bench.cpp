@@ -8,6 +8,7 @@
 //   steps, points     physics steps of the check, mean contact points per step (each point is a
 //                     normal and two friction rows of the solver: the main cost driver);
 //   manifolds         mean contact manifolds per step (one per piece pair whose boxes overlap);
+//   hidden            mean points a step kept from the solver inside a link's patch (of `points`);
 //   n_<phase>, pts_<phase>  steps of each phase and its mean contact points a step (last check);
 //   pieces            convex pieces of the object after merging;
 //   label             the outcome, or "UNEXPECTED ..." when it differs from the expected one.
@@ -51,7 +52,7 @@ void run(benchmark::State& state, const Scene& scene, const Grasp& grasp, const 
   }
   std::map<std::string, double> phase_s;
   std::string outcome;
-  double steps = 0, points = 0, manifolds = 0, pieces = 0;
+  double steps = 0, points = 0, manifolds = 0, pieces = 0, hidden = 0;
   std::map<std::string, double> phase_steps, phase_points;  // of the last check
   for (auto _ : state) {
     Rng rng(1);
@@ -63,6 +64,7 @@ void run(benchmark::State& state, const Scene& scene, const Grasp& grasp, const 
     points = v.count("contact_points_per_step") ? v.at("contact_points_per_step") : 0;
     manifolds = v.count("manifolds_per_step") ? v.at("manifolds_per_step") : 0;
     pieces = v.count("convex_pieces") ? v.at("convex_pieces") : 0;
+    hidden = v.count("hidden_points_per_step") ? v.at("hidden_points_per_step") : 0;
     for (const char* phase : {"settle", "approach", "close", "lift", "shake", "hold"}) {
       const std::string p(phase);
       phase_steps[p] = v.count(p + "_steps") ? v.at(p + "_steps") : 0;
@@ -79,6 +81,7 @@ void run(benchmark::State& state, const Scene& scene, const Grasp& grasp, const 
     state.counters["pts_" + phase] = n > 0 ? phase_points[phase] / n : 0.0;
   }
   state.counters["points"] = points;
+  state.counters["hidden"] = hidden;
   state.counters["manifolds"] = manifolds;
   state.counters["pieces"] = pieces;
   state.SetLabel(outcome == expected ? outcome : "UNEXPECTED " + outcome + " (wanted " + expected + ")");

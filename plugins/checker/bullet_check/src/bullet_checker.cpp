@@ -19,7 +19,9 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <algorithm>
 #include <iomanip>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -40,6 +42,11 @@ void describe(ParamVisitor& v, CheckConfig& c) {
   v.real("free_motion_residual", c.free_motion_residual, "", 0.0, 1.0,
          "Settle and approach only: a step's iterations stop once one changes the impulses by less than "
          "this (squared, summed over rows; Bullet's least-squares residual); 0: always all iterations.");
+  v.integer("max_solver_points_per_patch", c.max_solver_points_per_patch, 0, 1000,
+            "Contact points of one gripper link's patch of one normal (over all object pieces it "
+            "touches) given to the solver each step: the deepest, then the most spread (0: all).");
+  v.real("patch_normal_tolerance_rad", c.patch_normal_tolerance_rad, "rad", 0.0, 0.5,
+         "Contact normals within this angle of a patch's first point belong to that patch.");
   v.real("collision_margin_m", c.collision_margin_m, "m", 0.0, 0.01,
          "Margin of every convex shape; Bullet's 0.04 m hull default would float objects.");
   v.real("finger_friction", c.finger_friction, "", 0.0, 5.0,
@@ -251,6 +258,147 @@ std::shared_ptr<const ObjectShapes> cached_object_shapes(const std::shared_ptr<c
   return cache.back();
 }
 
+/// The dynamics world, with one change before each solve: the contact points between one
+/// gripper link and the object, over all the object's convex pieces that link touches, form
+/// patches of one normal (within `patch_normal_tolerance_rad`), and of each patch at most
+/// `max_points_per_patch` reach the solver: the deepest, then each next the one farthest from
+/// those kept. That is Bullet's own four-point reduction of one manifold, applied across the
+/// pieces: a flat palm on a mug's wall meets four wall pieces with up to four points each, all
+/// with the palm face's normal. For points of one normal between two rigid bodies, every
+/// contact wrench the inner points could carry is a combination of the extremes', and the
+/// Coulomb and torsion limits scale with the total normal force, so the rows of the inner
+/// points only cost solver time. The other points are hidden from the solver for this step only
+/// (distance above Bullet's processing threshold, which also clears their warm start) and
+/// restored afterwards, so the manifolds, the contact counts and the narrowphase see them all.
+class GraspWorld : public btMultiBodyDynamicsWorld {
+ public:
+  using btMultiBodyDynamicsWorld::btMultiBodyDynamicsWorld;
+
+  void set_patch_limit(int max_points, double normal_tolerance_rad) {
+    max_points_ = max_points;
+    cos_same_normal_ = btCos(btScalar(normal_tolerance_rad));
+  }
+  /// Points hidden from the solver, summed over the steps so far.
+  long hidden_points() const { return hidden_total_; }
+
+  void solveConstraints(btContactSolverInfo& info) override {
+    hide_inner_points();
+    btMultiBodyDynamicsWorld::solveConstraints(info);
+    for (const auto& h : hidden_) h.point->m_distance1 = h.distance;
+    hidden_.clear();
+  }
+
+ private:
+  struct Candidate {
+    btManifoldPoint* point;
+    int link;
+  };
+  struct Hidden {
+    btManifoldPoint* point;
+    btScalar distance;
+  };
+
+  void hide_inner_points() {
+    if (max_points_ <= 0) return;
+    collect_link_points();
+    for (std::size_t begin = 0; begin < candidates_.size();) {
+      std::size_t end = begin;
+      while (end < candidates_.size() && candidates_[end].link == candidates_[begin].link) ++end;
+      if (static_cast<int>(end - begin) > max_points_) limit_patches(begin, end);
+      begin = end;
+    }
+  }
+
+  /// The solver's points of every gripper-link/object manifold, grouped by link in the
+  /// dispatcher's (deterministic) order.
+  void collect_link_points() {
+    candidates_.clear();
+    btDispatcher* d = getDispatcher();
+    for (int m = 0, n = d->getNumManifolds(); m < n; ++m) {
+      btPersistentManifold* pm = d->getManifoldByIndexInternal(m);
+      const int link = gripper_link(pm->getBody0(), pm->getBody1());
+      if (link < 0) continue;
+      for (int c = 0; c < pm->getNumContacts(); ++c) {
+        btManifoldPoint& cp = pm->getContactPoint(c);
+        if (cp.getDistance() <= pm->getContactProcessingThreshold()) candidates_.push_back({&cp, link});
+      }
+    }
+    std::stable_sort(candidates_.begin(), candidates_.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.link < b.link; });
+  }
+
+  /// The gripper link of a gripper-link/object pair, or -1.
+  static int gripper_link(const btCollisionObject* a, const btCollisionObject* b) {
+    if (a->getUserIndex() == kRoleObject) std::swap(a, b);
+    const auto* link = btMultiBodyLinkCollider::upcast(a);
+    return b->getUserIndex() == kRoleObject && link ? link->m_link : -1;
+  }
+
+  /// Splits one link's points [begin, end) into patches of one normal, each seeded by its first
+  /// point, and thins every patch with more than max_points_.
+  void limit_patches(std::size_t begin, std::size_t end) {
+    patch_.assign(end - begin, -1);
+    int patches = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      if (patch_[i - begin] >= 0) continue;
+      const btVector3& n0 = candidates_[i].point->m_normalWorldOnB;
+      for (std::size_t j = i; j < end; ++j) {
+        if (patch_[j - begin] < 0 && candidates_[j].point->m_normalWorldOnB.dot(n0) >= cos_same_normal_) {
+          patch_[j - begin] = patches;
+        }
+      }
+      ++patches;
+    }
+    for (int p = 0; p < patches; ++p) {
+      members_.clear();
+      for (std::size_t i = begin; i < end; ++i) {
+        if (patch_[i - begin] == p) members_.push_back(candidates_[i].point);
+      }
+      if (static_cast<int>(members_.size()) > max_points_) keep_extremes();
+    }
+  }
+
+  /// Of the patch in members_, keeps the deepest point, then greedily the point farthest from
+  /// those kept; hides the rest.
+  void keep_extremes() {
+    const std::size_t n = members_.size();
+    std::size_t next = 0;
+    for (std::size_t k = 1; k < n; ++k) {
+      if (members_[k]->getDistance() < members_[next]->getDistance()) next = k;
+    }
+    gap_.assign(n, BT_LARGE_FLOAT);  // squared distance to the nearest kept point [m^2]
+    kept_.assign(n, 0);
+    for (int k = 0; k < max_points_; ++k) {
+      kept_[next] = 1;
+      const btVector3& p = members_[next]->getPositionWorldOnB();
+      std::size_t best = n;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (kept_[i]) continue;
+        gap_[i] = std::min(gap_[i], (members_[i]->getPositionWorldOnB() - p).length2());
+        if (best == n || gap_[i] > gap_[best]) best = i;
+      }
+      if (best == n) break;
+      next = best;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (kept_[i]) continue;
+      hidden_.push_back({members_[i], members_[i]->m_distance1});
+      members_[i]->m_distance1 = std::numeric_limits<btScalar>::max();  // above any processing threshold
+      ++hidden_total_;
+    }
+  }
+
+  int max_points_ = 0;
+  btScalar cos_same_normal_ = 1;
+  long hidden_total_ = 0;
+  std::vector<Candidate> candidates_;
+  std::vector<Hidden> hidden_;
+  std::vector<int> patch_;
+  std::vector<btManifoldPoint*> members_;
+  std::vector<btScalar> gap_;
+  std::vector<char> kept_;
+};
+
 /// Everything Bullet needs for one check. Built fresh per check, so no state carries over and
 /// a run depends on its inputs only (determinism).
 class Sim {
@@ -260,8 +408,8 @@ class Sim {
     dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_config_.get());
     broadphase_ = std::make_unique<btDbvtBroadphase>();
     solver_ = std::make_unique<btMultiBodyConstraintSolver>();
-    world_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
-                                                        collision_config_.get());
+    world_ = std::make_unique<GraspWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), collision_config_.get());
+    world_->set_patch_limit(config.max_solver_points_per_patch, config.patch_normal_tolerance_rad);
     world_->setGravity(btVector3(0, 0, btScalar(-kGravity)));
     world_->getSolverInfo().m_numIterations = config.solver_iterations;
   }
@@ -544,6 +692,7 @@ class Sim {
     return n;
   }
   int manifold_count() const { return dispatcher_->getNumManifolds(); }
+  long solver_hidden_points() const { return world_->hidden_points(); }
 
   /// Contact points between objects of roles in `a` and roles in `b` closer than `distance`.
   int count_contacts(int role_mask_a, int role_mask_b, double distance) const {
@@ -640,7 +789,7 @@ class Sim {
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btDbvtBroadphase> broadphase_;
   std::unique_ptr<btMultiBodyConstraintSolver> solver_;
-  std::unique_ptr<btMultiBodyDynamicsWorld> world_;
+  std::unique_ptr<GraspWorld> world_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btTriangleMesh>> meshes_;
   std::vector<std::unique_ptr<btRigidBody>> bodies_;
@@ -846,6 +995,8 @@ CheckResult run_check(const CheckConfig& config, const CheckRequest& request, Rn
       diag.values["steps"] = step_index;
       diag.values["contact_points_per_step"] = step_index > 0 ? solver_points / step_index : 0.0;
       diag.values["manifolds_per_step"] = step_index > 0 ? manifolds_total / step_index : 0.0;
+      diag.values["hidden_points_per_step"] =
+          step_index > 0 ? static_cast<double>(sim.solver_hidden_points()) / step_index : 0.0;
       diag.values["simulated_s"] = step_index * dt;
       return result;
     };

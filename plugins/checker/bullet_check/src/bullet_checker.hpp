@@ -22,6 +22,11 @@ struct CheckConfig {
   /// Settle and approach (free motion) only: a step's iterations stop once one changes the
   /// impulses by less than this, squared and summed over the rows [(N s)^2]; 0: all iterations.
   double free_motion_residual = 1e-9;
+  /// Contact points of one gripper link's patch of one normal, over all the object's convex
+  /// pieces it touches, given to the solver each step: the deepest, then the most spread
+  /// (Bullet's four-point manifold reduction across pieces; 0: all) [-].
+  int max_solver_points_per_patch = 4;
+  double patch_normal_tolerance_rad = 0.035;  ///< normals within this angle form one patch [rad]
   double collision_margin_m = 0.001; ///< margin of every convex shape [m] (Bullet's 0.04 default floats objects)
   /// Object pieces with at most this many hull vertices (and every box, when > 0) collide by
   /// separating axes and face clipping (full contact patches) instead of GJK's point a step [-].

@@ -182,6 +182,37 @@ TEST(BulletCheck, UnderactuatedCShapeAroundThinCylinderSucceeds) {
   EXPECT_GT(r.contact_count, 0);
 }
 
+/// The 5 cm, 100 g box as four 11.75 mm layers 1 mm apart (each piece's 1 mm margin closes the
+/// gaps): one rigid body of four convex pieces, so each pad presses on up to four pieces at once.
+Scene layered_box_scene() {
+  ObjectModel box = make_object("layered_box5", make_box_mesh(Eigen::Vector3d::Constant(0.05)), 0.1, 0.8);
+  const double layer_m = (0.05 - 3 * 0.001) / 4;
+  for (int k = 0; k < 4; ++k) {
+    const double z0 = -0.025 + k * (layer_m + 0.001);
+    std::vector<Eigen::Vector3d> piece;
+    for (double x : {-0.025, 0.025}) {
+      for (double y : {-0.025, 0.025}) {
+        for (double z : {z0, z0 + layer_m}) piece.emplace_back(x, y, z);
+      }
+    }
+    box.convex_pieces_object.push_back(piece);
+  }
+  return t::table_scene(box, at({0, 0, 0.025}));
+}
+
+TEST(BulletCheck, PadPressingOnSeveralPiecesHoldsLikeOnOne) {
+  // Each pad's face meets the side faces of several layers, all with one normal: the solver gets
+  // only the patch's extreme points. The box is as rigid as the one-piece box, so it must be held
+  // as firmly: 2 x 0.8 x 40 N of friction against 1 N of weight plus a one-weight tug.
+  const CheckResult r = check(layered_box_scene(), t::top_down_grasp({0, 0, 0.025}), t::parallel_jaw());
+  ASSERT_EQ(r.status, Status::ok) << r.message;
+  EXPECT_EQ(r.diagnostics.values.at("convex_pieces"), 4.0) << describe(r);
+  EXPECT_GT(r.diagnostics.values.at("hidden_points_per_step"), 1.0) << describe(r);
+  EXPECT_EQ(r.outcome, CheckOutcome::success) << describe(r);
+  EXPECT_LT(r.slip_m, 0.005) << describe(r);
+  EXPECT_GT(r.diagnostics.values.at("object_lift_m"), 0.13) << describe(r);
+}
+
 TEST(BulletCheck, SameInputsAndSeedGiveTheSameResultBitForBit) {
   CheckConfig config;
   config.position_noise_m = 0.003;
