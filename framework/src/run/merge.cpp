@@ -99,7 +99,7 @@ std::vector<std::string> expected_ids(const Experiment& e, int trials) {
 std::vector<std::string> absent_shards(const std::vector<Json>& infos) {
   const std::string first = infos.front().value("shard", "");
   if (first.empty()) return {};
-  const int count = std::stoi(first.substr(first.find('/') + 1));
+  const int count = parse_shard(first).count;
   std::set<std::string> present;
   for (const auto& info : infos) present.insert(info.value("shard", ""));
   std::vector<std::string> absent;
@@ -328,7 +328,10 @@ MergeSummary merge_results(const std::vector<fs::path>& dirs, const Registry& re
     }
   }
   const std::vector<Json> infos = matching_run_infos(dirs);
-  const std::string seed = infos.front()["parts"].value("seed", "0");
+  const std::string seed = infos.front()["parts"].value("seed", "");
+  if (seed.empty() || seed.size() > 20 || seed.find_first_not_of("0123456789") != std::string::npos) {
+    throw Error((dirs.front() / "experiment_hash.json").string() + ": parts.seed '" + seed + "' is not a seed");
+  }
   const Experiment e = load_unchanged_experiment(infos.front(), std::stoull(seed), registry,
                                                  "the folders' records cannot be merged");
   const std::vector<std::string> order = expected_ids(e, infos.front().value("trials", e.trials));
