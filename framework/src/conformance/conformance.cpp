@@ -123,8 +123,9 @@ class SquareRobot final : public RobotBackend {
 };
 
 bool same_cloud(const PointCloud& a, const PointCloud& b) {
+  // memcmp's pointers must not be null even for zero bytes: an empty cloud compares by size alone.
   return a.size() == b.size() && a.width == b.width && a.height == b.height &&
-         std::memcmp(a.points.data(), b.points.data(), a.size() * sizeof(Eigen::Vector3f)) == 0;
+         (a.size() == 0 || std::memcmp(a.points.data(), b.points.data(), a.size() * sizeof(Eigen::Vector3f)) == 0);
 }
 
 bool same_grasps(const GraspResult& a, const GraspResult& b) {

@@ -1097,7 +1097,11 @@ CheckResult run_check(const CheckConfig& config, const CheckRequest& request, Rn
     const int settle_window = std::max(1, steps_for(config.settled_window_s));
     const int min_phase_steps = steps_for(config.min_tug_duration_s);
     std::vector<Eigen::Vector3d> recent(static_cast<std::size_t>(settle_window) + 1);
-    auto object_in_palm = [&]() { return (sim.T_world_palm_grasp().inverse() * sim.T_world_object()).translation(); };
+    // A Vector3d, not `auto`: translation() of the temporary transform is a view into it, which
+    // dangled once the lambda returned (AddressSanitizer: stack-use-after-scope).
+    auto object_in_palm = [&]() -> Eigen::Vector3d {
+      return (sim.T_world_palm_grasp().inverse() * sim.T_world_object()).translation();
+    };
     auto settled_after = [&](int i) {
       recent[static_cast<std::size_t>(i % (settle_window + 1))] = object_in_palm();
       if (config.settled_motion_m <= 0 || i < std::max(min_phase_steps, settle_window)) return false;

@@ -231,10 +231,13 @@ PlanResult OmplPlanner::plan(const PlanRequest& request, Rng& rng) {
     auto space = make_space(robot->joint_limits(), config_);
     og::SimpleSetup setup(space);  // a new setup per query: no state leaks between runs
     ob::SpaceInformationPtr si = setup.getSpaceInformation();
-    // Called from several threads by PRM: RobotBackend::in_collision is thread-safe.
-    setup.setStateValidityChecker([robot, n, si](const ob::State* state) {
+    // Called from several threads by PRM: RobotBackend::in_collision is thread-safe. The space
+    // information owns this checker, so it is held by a plain pointer: a shared_ptr here was a
+    // cycle that leaked the whole space, planner and its graph on every query (LeakSanitizer).
+    const ob::SpaceInformation* space_info = si.get();
+    setup.setStateValidityChecker([robot, n, space_info](const ob::State* state) {
       thread_local JointVector q;
-      if (!si->satisfiesBounds(state)) return false;
+      if (!space_info->satisfiesBounds(state)) return false;
       q = to_joints(state, n);
       return !robot->in_collision(q);
     });
