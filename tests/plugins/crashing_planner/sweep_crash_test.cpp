@@ -27,7 +27,8 @@ TEST(PlannerSweep, CrashingPlannerIsRecordedAndTheSweepCompletes) {
                          "seed: 3\n"
                          "runs: 3\n"
                          "worker_margin_s: 0.25\n"
-                         "time_limits_s: [0.5]\n"
+                         "time_limits_s: [1.0]\n"  // BiTRRT needed more than 0.5 s for the wall under ASan
+
                          "robot: {plugin: sim_arm, params: {urdf: "
                       << (std::filesystem::path(GRASPBENCH_SOURCE_DIR) / "robots/ur5/ur5.urdf").string()
                       << "}}\n"
@@ -53,7 +54,7 @@ TEST(PlannerSweep, CrashingPlannerIsRecordedAndTheSweepCompletes) {
   for (const auto& r : summary.runs) {
     if (r.planner == "Hanger") {
       EXPECT_EQ(r.status, "timeout") << r.message;
-      EXPECT_GE(r.wall_time_s, 1.25 - 0.05);  // killed after 2 x limit + margin
+      EXPECT_GE(r.wall_time_s, 2.25 - 0.05);  // killed after 2 x limit + margin
       ++hung;
     } else if (r.planner == "Crasher") {
       EXPECT_EQ(r.status, "crash") << r.message;
@@ -73,7 +74,7 @@ TEST(PlannerSweep, CrashingPlannerIsRecordedAndTheSweepCompletes) {
   EXPECT_NE(progress.back().find("ETA"), std::string::npos);
 
   // Outputs. The OMPL log: 3 planners, 3 runs each, crash runs with the Crash enum value (7).
-  const std::string log = read_all(dir / "out" / "ompl" / "crash_sweep_0.5s.log");
+  const std::string log = read_all(dir / "out" / "ompl" / "crash_sweep_1s.log");
   EXPECT_EQ(log.rfind("OMPL version", 0), 0u);
   EXPECT_NE(log.find("4 planners\ngeometric_RRTConnect\n"), std::string::npos);
   EXPECT_NE(log.find("geometric_Hanger\n"), std::string::npos);
@@ -83,12 +84,12 @@ TEST(PlannerSweep, CrashingPlannerIsRecordedAndTheSweepCompletes) {
             std::string::npos);
   EXPECT_NE(log.find("3 runs\n0; 0; ; ; ; 0; 7; "), std::string::npos) << log;
   const std::string csv = read_all(dir / "out" / "runs.csv");
-  EXPECT_NE(csv.find("Crasher,0.5,0,crash,0"), std::string::npos);
+  EXPECT_NE(csv.find("Crasher,1,0,crash,0"), std::string::npos);
   const std::string table = read_all(dir / "out" / "table.md");
   EXPECT_NE(table.find("| Crasher | — | — | 0 % (3 crashed) |"), std::string::npos) << table;
   EXPECT_NE(table.find("| RRTConnect | "), std::string::npos);
   EXPECT_NE(table.find("| Hanger | — | — | 0 % |"), std::string::npos) << table;
-  for (const char* f : {"boxplot_time_0.5s.png", "boxplot_length_0.5s.png", "boxplot_time_0.5s.svg"})
+  for (const char* f : {"boxplot_time_1s.png", "boxplot_length_1s.png", "boxplot_time_1s.svg"})
     EXPECT_GT(std::filesystem::file_size(dir / "out" / f), 1000u) << f;
 }
 
