@@ -365,17 +365,9 @@ class TrialScheduler {
 
 /// --resume on a folder whose records came from another experiment (or seed, or version) would
 /// mix results: refuse, naming every part that changed (exit 2 through ResumeMismatchError).
-void refuse_changed_experiment(const fs::path& dir, const fs::path& results, const ExperimentFingerprint& now) {
-  std::error_code ec;
-  if (!fs::exists(results, ec)) return;
+void refuse_changed_experiment(const fs::path& dir, const Json& info, const ExperimentFingerprint& now) {
   ExperimentFingerprint before;
-  try {
-    const Json info = load_run_info(dir);
-    for (const auto& [key, value] : info["parts"].items()) before.parts[key] = value.get<std::string>();
-  } catch (const Error&) {
-    throw ResumeMismatchError(dir.string() + ": --resume needs experiment_hash.json, which this folder lacks "
-                                             "(written by an older graspbench?); use --overwrite or another --out");
-  }
+  for (const auto& [key, value] : info["parts"].items()) before.parts[key] = value.get<std::string>();
   const std::vector<std::string> changed = now.differences(before);
   if (changed.empty()) return;
   std::string text = dir.string() + ": --resume refused: the experiment differs from the one that wrote these records:";
@@ -396,10 +388,7 @@ void write_run_info(const fs::path& dir, const Experiment& e, const ExperimentFi
 }
 
 /// A part of a sharded run resumes only as the same part: another K/N would hold other trials.
-void refuse_other_shard(const fs::path& dir, const std::optional<Shard>& shard) {
-  std::ifstream in(dir / "experiment_hash.json");
-  const json info = json::parse(in, nullptr, false);
-  if (info.is_discarded()) return;  // refuse_changed_experiment has said what is wrong
+void refuse_other_shard(const fs::path& dir, const Json& info, const std::optional<Shard>& shard) {
   const std::string before = info.value("shard", "");
   const std::string now = shard ? shard->text() : "";
   if (before == now) return;
@@ -407,6 +396,19 @@ void refuse_other_shard(const fs::path& dir, const std::optional<Shard>& shard) 
                             (before.empty() ? std::string("an unsharded run") : "shard " + before) + ", not " +
                             (now.empty() ? std::string("an unsharded run") : "shard " + now) +
                             "; use the same --shard, or another --out");
+}
+
+/// Both refusals from the one experiment_hash.json the folder keeps.
+void refuse_another_run(const fs::path& dir, const ExperimentFingerprint& now, const std::optional<Shard>& shard) {
+  Json info;
+  try {
+    info = load_run_info(dir);
+  } catch (const Error&) {
+    throw ResumeMismatchError(dir.string() + ": --resume needs experiment_hash.json, which this folder lacks "
+                                             "(written by an older graspbench?); use --overwrite or another --out");
+  }
+  refuse_changed_experiment(dir, info, now);
+  refuse_other_shard(dir, info, shard);
 }
 
 /// The records the run (or its shard) holds when complete.
@@ -469,8 +471,7 @@ RunSummary run_experiment(const Experiment& e, const Registry& registry, const R
     // fingerprint of everything else, naming each part that changed.
     detail::check_resume_matches(summary.results_file, records, e.name, seed);
     if (!records.empty()) {
-      refuse_changed_experiment(dir, summary.results_file, print);
-      refuse_other_shard(dir, options.shard);
+      refuse_another_run(dir, print, options.shard);
     }
     for (const auto& r : records) done.insert(detail::record_key(r));
   }
