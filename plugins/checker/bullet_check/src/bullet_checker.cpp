@@ -1,4 +1,5 @@
 #include "bullet_checker.hpp"
+#include "swept_clearance.hpp"
 
 #include <graspbench/rng.hpp>
 #include <graspbench/error.hpp>
@@ -86,6 +87,10 @@ void describe(ParamVisitor& v, CheckConfig& c) {
   v.real("approach_speed_mps", c.approach_speed_mps, "m/s", 1e-3, 5.0, "Approach speed along z_G.");
   v.real("approach_contact_tolerance_m", c.approach_contact_tolerance_m, "m", -0.01, 0.01,
          "A gripper contact closer than this before closing is approach_collision (0: touching).");
+  v.real("approach_skip_clearance_m", c.approach_skip_clearance_m, "m", 0.0, 0.05,
+         "The approach is not simulated (palm put at the grasp at rest) when every gripper box's swept "
+         "volume clears the table, obstacles and object by this; must exceed the contact breaking "
+         "threshold and one step of approach travel (0: always simulate).");
   v.real("max_close_duration_s", c.max_close_duration_s, "s", 0.01, 10.0,
          "Closing ends (and is evaluated) after this even without a stall.");
   v.real("stall_speed_fraction", c.stall_speed_fraction, "", 0.0, 1.0,
@@ -645,6 +650,55 @@ class Sim {
     gantry_[1]->setVelocityTarget(btScalar(approach_mps), 1.0);
   }
   double approach_position() const { return gripper_->getJointPos(kPalmLink); }
+
+  /// Smallest distance [m] (capped at search_m) from the volumes the gripper's colliders sweep
+  /// while the palm translates from where it is to `approach_end_m` along z_G, to the table,
+  /// the obstacles and the object where they are now; `clear` when every collider clears them
+  /// by `required_m` and by its contact breaking threshold (no point of its manifolds can form).
+  struct SweepClearance {
+    double clearance_m;
+    bool clear;
+  };
+  SweepClearance approach_clearance(double approach_end_m, double required_m, double search_m) const {
+    const btVector3 travel_world = to_bt(T_world_base_.linear().col(2) * (approach_end_m - approach_position()));
+    std::vector<ClearanceObstacle> world;
+    for (const auto& b : bodies_) {
+      if (b->getUserIndex() == kRoleStatic || b->getUserIndex() == kRoleObject) {
+        world.push_back({b->getCollisionShape(), b->getWorldTransform()});
+      }
+    }
+    SweepClearance out{search_m, true};
+    for (const auto& col : colliders_) {
+      if (col->getUserIndex() != kRolePalm && col->getUserIndex() != kRoleFinger) continue;
+      if (col->getCollisionShape()->getShapeType() != BOX_SHAPE_PROXYTYPE) return {0.0, false};
+      const auto* box = static_cast<const btBoxShape*>(col->getCollisionShape());
+      const double d = hull_clearance_m(
+          swept_box_corners(box->getHalfExtentsWithMargin(), col->getWorldTransform(), travel_world), world, search_m);
+      const double breaking_m = box->getContactBreakingThreshold(gContactBreakingThreshold);
+      out.clearance_m = std::min(out.clearance_m, d);
+      out.clear = out.clear && d >= std::max(required_m, breaking_m);
+    }
+    return out;
+  }
+  /// Upper bound of the speed [m/s] of any point of the object (centre of mass speed plus
+  /// angular speed x the radius of its bounding sphere about the centre of mass).
+  double object_speed_bound_mps() const {
+    btVector3 centre;
+    btScalar radius;
+    object_->getCollisionShape()->getBoundingSphere(centre, radius);
+    return object_->getLinearVelocity().length() + object_->getAngularVelocity().length() * (centre.length() + radius);
+  }
+  /// The palm at rest at `approach_m` along z_G, gantry targets there: the state a clear
+  /// approach ends in, without simulating it.
+  void place_palm_at_rest(double approach_m) {
+    gripper_->setJointPos(kPalmLink, btScalar(approach_m));
+    for (int l = 0; l < gripper_->getNumLinks(); ++l) gripper_->setJointVel(l, 0);
+    set_gantry(0.0, 0.0, approach_m, 0.0);
+    btAlignedObjectArray<btQuaternion> q_scratch;
+    btAlignedObjectArray<btVector3> v_scratch;
+    gripper_->forwardKinematics(q_scratch, v_scratch);
+    gripper_->updateCollisionObjectWorldTransforms(q_scratch, v_scratch);
+  }
   /// Palm (grasp-frame origin) displacement from the base, base axes [m].
   Eigen::Vector3d gantry_displacement_base() const {
     return lift_axis_base_ * gripper_->getJointPos(kLiftLink) + Eigen::Vector3d::UnitZ() * gripper_->getJointPos(kPalmLink);
@@ -825,6 +879,20 @@ std::string gripper_problem(const GripperModel& g) {
     if (!(g.width_m > 0) && !(g.palm_size_m.x() > 0)) o << "width_m must be > 0; ";
   }
   return o.str();
+}
+
+/// True when the volume every gripper collider sweeps on the approach (the palm translating
+/// along z_G from the pre-grasp pose to the grasp) clears the table, the obstacles and the object
+/// by `approach_skip_clearance_m`, by any positive `approach_contact_tolerance_m`, and by how far
+/// the object could move at its present speed over the approach (`approach_s`). Records the
+/// measured clearance (capped at 0.1 m) as `approach_clearance_m`.
+bool approach_sweep_is_clear(const CheckConfig& config, const Sim& sim, double approach_s, Diagnostics& diag) {
+  if (!(config.approach_skip_clearance_m > 0)) return false;
+  const double required_m = config.approach_skip_clearance_m + std::max(0.0, config.approach_contact_tolerance_m) +
+                            sim.object_speed_bound_mps() * approach_s;
+  const auto sweep = sim.approach_clearance(config.pregrasp_offset_m, required_m, 0.1);
+  diag.values["approach_clearance_m"] = sweep.clearance_m;
+  return sweep.clear;
 }
 
 CheckResult invalid(const std::string& message) {
@@ -1020,7 +1088,12 @@ CheckResult run_check(const CheckConfig& config, const CheckRequest& request, Rn
     {
       const double travel_s = config.pregrasp_offset_m / config.approach_speed_mps;
       const int n = steps_for(travel_s) + steps_for(0.05);  // + 50 ms to come to rest on target
-      for (int i = 1; i <= n; ++i) {
+      // A clear sweep cannot touch anything, so the approach would change nothing but the palm's
+      // place: put it there at rest (docs/physics_check.md, "Speed work (session 4)").
+      const bool skip = approach_sweep_is_clear(config, sim, n * dt, diag);
+      diag.values["approach_skipped"] = skip ? 1.0 : 0.0;
+      if (skip) sim.place_palm_at_rest(config.pregrasp_offset_m);
+      for (int i = 1; i <= n && !skip; ++i) {
         const double s = std::min(i * dt * config.approach_speed_mps, config.pregrasp_offset_m);
         const double v = s < config.pregrasp_offset_m ? config.approach_speed_mps : 0.0;
         sim.set_gantry(0.0, 0.0, s, v);

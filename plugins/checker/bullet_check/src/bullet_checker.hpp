@@ -60,6 +60,12 @@ struct CheckConfig {
   double pregrasp_offset_m = 0.08;     ///< start of the approach, back along -z_G from the grasp [m]
   double approach_speed_mps = 0.2;     ///< approach speed along z_G [m/s]
   double approach_contact_tolerance_m = 0.0;  ///< gripper contact distance below which the approach collides [m]
+  /// The approach is not simulated when the volume every gripper box sweeps on it (the hull of
+  /// its corners at the pre-grasp and grasp poses) clears everything by this: the palm is put at
+  /// the grasp at rest. It must exceed the gripper boxes' contact breaking threshold (about 2 mm
+  /// for a palm, within which speculative points form) and one step of approach travel (0.8 mm);
+  /// 0: always simulate [m].
+  double approach_skip_clearance_m = 0.003;
   double max_close_duration_s = 1.0;   ///< closing gives up (and evaluates) after this [s]
   double stall_speed_fraction = 0.05;  ///< a finger joint stalls when its mean speed over the window is below this fraction of its commanded speed [-]
   double stall_duration_s = 0.05;      ///< window of the stall test; all finger joints stalled over it ends the closing [s]

@@ -1,0 +1,147 @@
+#include "swept_clearance.hpp"
+
+#include <graspbench/error.hpp>
+
+#include <BulletCollision/CollisionShapes/btTriangleShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
+#include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
+#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+
+#include <algorithm>
+#include <string>
+
+namespace graspbench::bullet_check {
+
+std::vector<btVector3> swept_box_corners(const btVector3& half_extents_m, const btTransform& T_world_box,
+                                         const btVector3& travel_world_m) {
+  std::vector<btVector3> corners;
+  corners.reserve(16);
+  for (int end = 0; end < 2; ++end) {
+    for (int k = 0; k < 8; ++k) {
+      const btVector3 c_box((k & 1 ? 1 : -1) * half_extents_m.x(), (k & 2 ? 1 : -1) * half_extents_m.y(),
+                            (k & 4 ? 1 : -1) * half_extents_m.z());
+      corners.push_back(T_world_box * c_box + (end ? travel_world_m : btVector3(0, 0, 0)));
+    }
+  }
+  return corners;
+}
+
+namespace {
+
+/// Euclidean distance between two axis-aligned boxes (0 when they overlap): a lower bound of the
+/// distance between any shapes inside them.
+btScalar box_gap(const btVector3& a_min, const btVector3& a_max, const btVector3& b_min, const btVector3& b_max) {
+  btVector3 d(0, 0, 0);
+  for (int i = 0; i < 3; ++i) d[i] = std::max({btScalar(0), b_min[i] - a_max[i], a_min[i] - b_max[i]});
+  return d.length();
+}
+
+/// A hull with its own (sharp) vertices: margin 0, local box recomputed after the margin is set.
+btConvexHullShape sharp_hull(const std::vector<btVector3>& points) {
+  btConvexHullShape hull;
+  for (const auto& p : points) hull.addPoint(p, false);
+  hull.setMargin(0);
+  hull.recalcLocalAabb();
+  return hull;
+}
+
+/// The running minimum of one hull's distance to the shapes it is shown.
+class ClearanceSearch {
+ public:
+  ClearanceSearch(const std::vector<btVector3>& points_world, double search_m)
+      : points_(points_world), hull_(sharp_hull(points_world)), best_(btScalar(search_m)) {
+    hull_min_ = hull_max_ = points_world.front();
+    for (const auto& p : points_world) {
+      hull_min_.setMin(p);
+      hull_max_.setMax(p);
+    }
+  }
+
+  double best() const { return best_; }
+
+  void visit(const btCollisionShape* shape, const btTransform& T_world_shape) {
+    btVector3 lo, hi;
+    shape->getAabb(T_world_shape, lo, hi);
+    if (box_gap(hull_min_, hull_max_, lo, hi) >= best_) return;
+    if (shape->getShapeType() == BOX_SHAPE_PROXYTYPE) {
+      measure_box(static_cast<const btBoxShape*>(shape), T_world_shape);
+    } else if (shape->isCompound()) {
+      const auto* compound = static_cast<const btCompoundShape*>(shape);
+      for (int i = 0; i < compound->getNumChildShapes(); ++i) {
+        visit(compound->getChildShape(i), T_world_shape * compound->getChildTransform(i));
+      }
+    } else if (shape->isConvex()) {
+      measure(static_cast<const btConvexShape*>(shape), T_world_shape);
+    } else if (shape->isConcave()) {
+      measure_triangles(static_cast<const btConcaveShape*>(shape), T_world_shape);
+    } else {
+      throw Error("swept clearance: cannot measure a shape of Bullet type " + std::to_string(shape->getShapeType()));
+    }
+  }
+
+ private:
+  /// GJK between the hull and a convex shape (margin included); EPA's depth when they overlap.
+  /// No answer (a degenerate overlap) counts as touching.
+  void measure(const btConvexShape* shape, const btTransform& T_world_shape) {
+    btVoronoiSimplexSolver simplex;
+    btGjkEpaPenetrationDepthSolver epa;
+    btGjkPairDetector gjk(&hull_, shape, &simplex, &epa);
+    btGjkPairDetector::ClosestPointInput input;
+    input.m_transformA = btTransform::getIdentity();
+    input.m_transformB = T_world_shape;
+    btPointCollector out;
+    gjk.getClosestPoints(input, out, nullptr);
+    best_ = std::min(best_, out.m_hasResult ? out.m_distance : btScalar(0));
+  }
+
+  /// A box as its sharp outer box: the face-clipping contacts see its corners, not GJK's rounded ones.
+  void measure_box(const btBoxShape* box, const btTransform& T_world_box) {
+    const btVector3 h = box->getHalfExtentsWithMargin();
+    const btConvexHullShape corners = sharp_hull(swept_box_corners(h, btTransform::getIdentity(), btVector3(0, 0, 0)));
+    measure(&corners, T_world_box);
+  }
+
+  /// Every triangle whose box comes within the best distance so far of the hull's box, each
+  /// rounded by the mesh's margin as Bullet's narrowphase sees it.
+  void measure_triangles(const btConcaveShape* mesh, const btTransform& T_world_mesh) {
+    const btTransform T_mesh_world = T_world_mesh.inverse();
+    btVector3 lo = T_mesh_world * points_.front(), hi = lo;
+    for (const auto& p : points_) {
+      lo.setMin(T_mesh_world * p);
+      hi.setMax(T_mesh_world * p);
+    }
+    const btVector3 pad(best_, best_, best_);
+    struct Triangles : btTriangleCallback {
+      ClearanceSearch* search;
+      const btTransform* T;
+      btScalar margin;
+      void processTriangle(btVector3* v, int, int) override {
+        btTriangleShape tri(v[0], v[1], v[2]);
+        tri.setMargin(margin);
+        search->visit(&tri, *T);
+      }
+    } triangles;
+    triangles.search = this;
+    triangles.T = &T_world_mesh;
+    triangles.margin = mesh->getMargin();
+    mesh->processAllTriangles(&triangles, lo - pad, hi + pad);
+  }
+
+  const std::vector<btVector3>& points_;
+  btConvexHullShape hull_;
+  btScalar best_;
+  btVector3 hull_min_, hull_max_;
+};
+
+}  // namespace
+
+double hull_clearance_m(const std::vector<btVector3>& points_world, const std::vector<ClearanceObstacle>& obstacles,
+                        double search_m) {
+  if (points_world.empty()) throw Error("swept clearance: no hull points");
+  ClearanceSearch search(points_world, search_m);
+  for (const auto& o : obstacles) search.visit(o.shape, o.T_world_shape);
+  return search.best();
+}
+
+}  // namespace graspbench::bullet_check

@@ -1,0 +1,36 @@
+#pragma once
+/// \file swept_clearance.hpp
+/// Clearance of a translating box: the volume a convex body sweeps while it translates is the
+/// convex hull of its start and end poses, so for a box it is the hull of its 16 corners. The
+/// distance from that hull to a shape bounds from below the distance from the moving box to the
+/// shape at every point of the path (docs/physics_check.md, "Speed work (session 4)").
+
+#include <btBulletCollisionCommon.h>
+
+#include <vector>
+
+namespace graspbench::bullet_check {
+
+/// The 16 corners [m, world] of a box with half extents `half_extents_m` (its outer faces, margin
+/// included) at T_world_box and at T_world_box moved by `travel_world_m`: the vertices of the
+/// volume the box sweeps translating from the one pose to the other.
+std::vector<btVector3> swept_box_corners(const btVector3& half_extents_m, const btTransform& T_world_box,
+                                         const btVector3& travel_world_m);
+
+/// A shape the sweep may hit, at its world pose. Boxes count as their sharp outer box (margin
+/// included), convex hulls, triangles and other convex shapes as Bullet's GJK sees them (points
+/// rounded by the margin), compounds child by child, triangle meshes triangle by triangle.
+struct ClearanceObstacle {
+  const btCollisionShape* shape = nullptr;
+  btTransform T_world_shape = btTransform::getIdentity();
+};
+
+/// The smallest distance [m] between the convex hull of `points_world` and the obstacles, at
+/// most `search_m` (search_m: nothing nearer than that). Negative when they overlap (EPA's depth,
+/// read only as "overlaps"). Obstacles whose bounding box is farther than the best distance so
+/// far are not tested (their box is nearer than the shape itself), so the minimum is exact.
+/// Throws Error for a shape type it cannot measure.
+double hull_clearance_m(const std::vector<btVector3>& points_world, const std::vector<ClearanceObstacle>& obstacles,
+                        double search_m);
+
+}  // namespace graspbench::bullet_check
