@@ -11,6 +11,8 @@
 //   hidden            mean points a step kept from the solver inside a link's patch (of `points`);
 //   n_<phase>, pts_<phase>  steps of each phase and its mean contact points a step (last check);
 //   pieces            convex pieces of the object after merging;
+//   approach_skipped  1 when the approach was not simulated (its swept volume clears everything);
+//   clearance_mm      the swept volume's measured clearance (approach_clearance_m) [mm];
 //   label             the outcome, or "UNEXPECTED ..." when it differs from the expected one.
 // Run: build/bench/bullet_check_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Instruction counts (stable on a noisy machine):
@@ -52,7 +54,7 @@ void run(benchmark::State& state, const Scene& scene, const Grasp& grasp, const 
   }
   std::map<std::string, double> phase_s;
   std::string outcome;
-  double steps = 0, points = 0, manifolds = 0, pieces = 0, hidden = 0;
+  double steps = 0, points = 0, manifolds = 0, pieces = 0, hidden = 0, skipped = 0, clearance = 0;
   std::map<std::string, double> phase_steps, phase_points;  // of the last check
   for (auto _ : state) {
     Rng rng(1);
@@ -65,6 +67,8 @@ void run(benchmark::State& state, const Scene& scene, const Grasp& grasp, const 
     manifolds = v.count("manifolds_per_step") ? v.at("manifolds_per_step") : 0;
     pieces = v.count("convex_pieces") ? v.at("convex_pieces") : 0;
     hidden = v.count("hidden_points_per_step") ? v.at("hidden_points_per_step") : 0;
+    skipped = v.count("approach_skipped") ? v.at("approach_skipped") : 0;
+    clearance = v.count("approach_clearance_m") ? v.at("approach_clearance_m") : 0;
     for (const char* phase : {"settle", "approach", "close", "lift", "shake", "hold"}) {
       const std::string p(phase);
       phase_steps[p] = v.count(p + "_steps") ? v.at(p + "_steps") : 0;
@@ -84,6 +88,8 @@ void run(benchmark::State& state, const Scene& scene, const Grasp& grasp, const 
   state.counters["hidden"] = hidden;
   state.counters["manifolds"] = manifolds;
   state.counters["pieces"] = pieces;
+  state.counters["approach_skipped"] = skipped;
+  state.counters["clearance_mm"] = 1e3 * clearance;
   state.SetLabel(outcome == expected ? outcome : "UNEXPECTED " + outcome + " (wanted " + expected + ")");
 }
 

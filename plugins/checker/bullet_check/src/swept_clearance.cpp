@@ -3,10 +3,7 @@
 #include <graspbench/error.hpp>
 
 #include <BulletCollision/CollisionShapes/btTriangleShape.h>
-#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
-#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
-#include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
-#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
 
 #include <algorithm>
 #include <string>
@@ -81,18 +78,30 @@ class ClearanceSearch {
   }
 
  private:
-  /// GJK between the hull and a convex shape (margin included); EPA's depth when they overlap.
-  /// No answer (a degenerate overlap) counts as touching.
+  /// The distance from the hull to a convex shape (margin included) as the gap between their
+  /// supports along the separating direction GJK finds between their cores: for any unit n,
+  /// min_B n.b - max_A n.a is at most the distance, and equals it along the closest points'
+  /// direction. (btGjkPairDetector's own distance overshot by 1 mm for a box 4 cm above a plate,
+  /// its face-parallel closest features stopping it early; a lower bound cannot overshoot.) When
+  /// the cores overlap: EPA's depth with the margins, or 0 if it gives none.
   void measure(const btConvexShape* shape, const btTransform& T_world_shape) {
-    btVoronoiSimplexSolver simplex;
-    btGjkEpaPenetrationDepthSolver epa;
-    btGjkPairDetector gjk(&hull_, shape, &simplex, &epa);
-    btGjkPairDetector::ClosestPointInput input;
-    input.m_transformA = btTransform::getIdentity();
-    input.m_transformB = T_world_shape;
-    btPointCollector out;
-    gjk.getClosestPoints(input, out, nullptr);
-    best_ = std::min(best_, out.m_hasResult ? out.m_distance : btScalar(0));
+    btGjkEpaSolver2::sResults r;
+    const btVector3 guess = T_world_shape.getOrigin() - 0.5 * (hull_min_ + hull_max_);
+    btScalar d = 0;
+    if (btGjkEpaSolver2::Distance(&hull_, btTransform::getIdentity(), shape, T_world_shape, guess, r)) {
+      const btVector3 n = r.witnesses[1] - r.witnesses[0];  // hull -> shape
+      if (n.length2() > btScalar(0)) d = support_gap(shape, T_world_shape, n.normalized());
+    } else if (btGjkEpaSolver2::Penetration(&hull_, btTransform::getIdentity(), shape, T_world_shape, guess, r)) {
+      d = std::min(btScalar(0), r.distance);
+    }
+    best_ = std::min(best_, d);
+  }
+
+  /// min over the shape of n.b minus max over the hull of n.a, supports with margins [m].
+  btScalar support_gap(const btConvexShape* shape, const btTransform& T_world_shape, const btVector3& n) const {
+    const btVector3 a = hull_.localGetSupportingVertex(n);
+    const btVector3 b = T_world_shape(shape->localGetSupportingVertex(T_world_shape.getBasis().transpose() * -n));
+    return n.dot(b) - n.dot(a);
   }
 
   /// A box as its sharp outer box: the face-clipping contacts see its corners, not GJK's rounded ones.

@@ -18,18 +18,21 @@ std::vector<btVector3> swept_box_corners(const btVector3& half_extents_m, const 
                                          const btVector3& travel_world_m);
 
 /// A shape the sweep may hit, at its world pose. Boxes count as their sharp outer box (margin
-/// included), convex hulls, triangles and other convex shapes as Bullet's GJK sees them (points
-/// rounded by the margin), compounds child by child, triangle meshes triangle by triangle.
+/// included), convex hulls, triangles and other convex shapes with their margin around them
+/// (what Bullet's GJK sees; face clipping sees less), compounds child by child, triangle meshes
+/// triangle by triangle.
 struct ClearanceObstacle {
   const btCollisionShape* shape = nullptr;
   btTransform T_world_shape = btTransform::getIdentity();
 };
 
 /// The smallest distance [m] between the convex hull of `points_world` and the obstacles, at
-/// most `search_m` (search_m: nothing nearer than that). Negative when they overlap (EPA's depth,
-/// read only as "overlaps"). Obstacles whose bounding box is farther than the best distance so
-/// far are not tested (their box is nearer than the shape itself), so the minimum is exact.
-/// Throws Error for a shape type it cannot measure.
+/// most `search_m` (search_m: nothing nearer than that). Each distance is a lower bound, the gap
+/// between the two supports along the direction GJK finds (exact when GJK's direction is), so it
+/// never exceeds the true distance. Shapes whose cores come within GJK's 0.1 mm, or overlap,
+/// give 0 or less (EPA's depth: read it only as "touches"). Obstacles whose bounding box is
+/// farther than the best distance so far are not tested (their box is nearer than the shape
+/// itself), so the minimum is exact. Throws Error for a shape type it cannot measure.
 double hull_clearance_m(const std::vector<btVector3>& points_world, const std::vector<ClearanceObstacle>& obstacles,
                         double search_m);
 

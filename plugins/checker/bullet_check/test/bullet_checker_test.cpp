@@ -163,6 +163,77 @@ TEST(BulletCheck, GraspThroughTheObjectCollidesOnTheApproach) {
   ASSERT_EQ(r.status, Status::ok) << r.message;
   EXPECT_EQ(r.outcome, CheckOutcome::approach_collision) << describe(r);
   EXPECT_EQ(r.diagnostics.values.at("approach_collision_object"), 1.0);
+  // The pads' swept volumes overlap the box: simulated, not skipped.
+  EXPECT_EQ(r.diagnostics.values.at("approach_skipped"), 0.0);
+  EXPECT_LE(r.diagnostics.values.at("approach_clearance_m"), 0.0);
+}
+
+// ---- The approach is skipped only when the volume the gripper sweeps clears everything.
+
+TEST(BulletCheckApproachSkip, ClearCentredGraspIsSkippedAndStillHolds) {
+  // The test jaw centred on the 5 cm box: at the grasp the palm face is 35 mm above the box
+  // centre, 10 mm above its top, less the box hull's 1 mm margin: 9 mm, the nearest the swept
+  // gripper comes to anything (pad tips end 10 mm above the table, open pads pass 17.5 mm from
+  // the sides, less the margin). 9 mm > 3 mm: nothing to simulate.
+  const CheckResult r = check(box_scene(), t::top_down_grasp({0, 0, 0.025}), t::parallel_jaw());
+  ASSERT_EQ(r.status, Status::ok) << r.message;
+  const auto& v = r.diagnostics.values;
+  EXPECT_EQ(v.at("approach_skipped"), 1.0) << describe(r);
+  EXPECT_NEAR(v.at("approach_clearance_m"), 0.009, 3e-4) << describe(r);
+  EXPECT_EQ(v.count("approach_steps"), 0u) << describe(r);
+  EXPECT_EQ(r.outcome, CheckOutcome::success) << describe(r);
+  EXPECT_LT(r.slip_m, 0.005) << describe(r);
+  EXPECT_GT(v.at("object_lift_m"), 0.13) << describe(r);
+}
+
+TEST(BulletCheckApproachSkip, PadPathWithinTheMarginIsSimulatedAsBefore) {
+  // Grasp centre 14.5 mm off the box centre along the closing axis: the -y pad's inner face
+  // (42.5 mm from the centre) passes 42.5 - 14.5 - 25 = 3 mm from the box side, 2 mm from its
+  // 1 mm margin: inside the 3 mm skip margin, so the approach is simulated, and exactly as with
+  // the skip disabled. The box still fits between the open pads, so it is held (2 x 0.8 x 40 N of
+  // friction against 1 N of weight plus a one-weight tug).
+  const Grasp grasp = t::top_down_grasp({0, 0.0145, 0.025});
+  const CheckResult r = check(box_scene(), grasp, t::parallel_jaw());
+  ASSERT_EQ(r.status, Status::ok) << r.message;
+  EXPECT_EQ(r.diagnostics.values.at("approach_skipped"), 0.0) << describe(r);
+  EXPECT_NEAR(r.diagnostics.values.at("approach_clearance_m"), 0.002, 3e-4) << describe(r);
+  EXPECT_GT(r.diagnostics.values.at("approach_steps"), 0.0) << describe(r);
+  EXPECT_EQ(r.outcome, CheckOutcome::success) << describe(r);
+
+  CheckConfig never;
+  never.approach_skip_clearance_m = 0.0;
+  const CheckResult s = check(box_scene(), grasp, t::parallel_jaw(), never);
+  ASSERT_EQ(s.status, Status::ok) << s.message;
+  EXPECT_EQ(s.diagnostics.values.at("approach_skipped"), 0.0);
+  EXPECT_EQ(s.diagnostics.values.count("approach_clearance_m"), 0u);
+  EXPECT_EQ(r.outcome, s.outcome);
+  EXPECT_EQ(std::memcmp(&r.slip_m, &s.slip_m, sizeof(double)), 0) << r.slip_m << " vs " << s.slip_m;
+  auto physics = [](Diagnostics d) {
+    d.values.erase("approach_clearance_m");
+    return d.values;
+  };
+  EXPECT_EQ(physics(r.diagnostics), physics(s.diagnostics));
+}
+
+TEST(BulletCheckApproachSkip, ObstacleInTheMiddleOfThePathStillCollides) {
+  // A 1 cm slab at z in [12, 13] cm over the box, inside the palm's footprint and between the
+  // pads' paths: 10 mm below the palm (face at 14 cm) at the pre-grasp pose and 10 mm above it
+  // (top at 11 cm) at the grasp, so both ends are clear; the palm passes through it on the way.
+  Scene scene = box_scene();
+  Obstacle slab;
+  slab.name = "slab";
+  slab.box_size_m = Eigen::Vector3d(0.02, 0.02, 0.01);
+  slab.T_world_obstacle = at({0, 0, 0.125});
+  scene.obstacles.push_back(slab);
+  const CheckResult r = check(scene, t::top_down_grasp({0, 0, 0.025}), t::parallel_jaw());
+  ASSERT_EQ(r.status, Status::ok) << r.message;
+  EXPECT_EQ(r.diagnostics.values.at("approach_skipped"), 0.0) << describe(r);
+  EXPECT_LE(r.diagnostics.values.at("approach_clearance_m"), 0.0) << describe(r);
+  EXPECT_EQ(r.outcome, CheckOutcome::approach_collision) << describe(r);
+  EXPECT_EQ(r.diagnostics.values.at("approach_collision_palm"), 1.0) << describe(r);
+  EXPECT_EQ(r.diagnostics.values.at("approach_collision_object"), 0.0) << describe(r);
+  // The palm face met the slab's top after 14 - 13 = 1 cm of travel.
+  EXPECT_NEAR(r.diagnostics.values.at("approach_collision_at_m"), 0.01, 0.002) << describe(r);
 }
 
 TEST(BulletCheck, HeavySlipperyObjectInAWeakGripIsLost) {
