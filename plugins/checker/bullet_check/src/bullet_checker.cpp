@@ -661,16 +661,18 @@ class Sim {
   };
   SweepClearance approach_clearance(double approach_end_m, double required_m, double search_m) const {
     const btVector3 travel_world = to_bt(T_world_base_.linear().col(2) * (approach_end_m - approach_position()));
+    // Every collision object of the world by its role, whatever body carries it.
+    const btCollisionObjectArray& objects = world_->getCollisionObjectArray();
     std::vector<ClearanceObstacle> world;
-    for (const auto& b : bodies_) {
-      if (b->getUserIndex() == kRoleStatic || b->getUserIndex() == kRoleObject) {
-        world.push_back({b->getCollisionShape(), b->getWorldTransform()});
-      }
+    for (int i = 0; i < objects.size(); ++i) {
+      const int role = objects[i]->getUserIndex();
+      if (role == kRoleStatic || role == kRoleObject) world.push_back({objects[i]->getCollisionShape(), objects[i]->getWorldTransform()});
     }
     SweepClearance out{search_m, true};
-    for (const auto& col : colliders_) {
+    for (int i = 0; i < objects.size(); ++i) {
+      const btCollisionObject* col = objects[i];
       if (col->getUserIndex() != kRolePalm && col->getUserIndex() != kRoleFinger) continue;
-      if (col->getCollisionShape()->getShapeType() != BOX_SHAPE_PROXYTYPE) return {0.0, false};
+      if (col->getCollisionShape()->getShapeType() != BOX_SHAPE_PROXYTYPE) return {0.0, false};  // not measured: simulate
       const auto* box = static_cast<const btBoxShape*>(col->getCollisionShape());
       const double d = hull_clearance_m(
           swept_box_corners(box->getHalfExtentsWithMargin(), col->getWorldTransform(), travel_world), world, search_m);
