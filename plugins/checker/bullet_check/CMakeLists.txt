@@ -7,6 +7,7 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 add_library(bullet_check_core STATIC
   src/convex_decomposition.cpp
   src/bullet_checker.cpp
+  src/rigid_gripper.cpp
   src/swept_clearance.cpp)
 target_include_directories(bullet_check_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(bullet_check_core PUBLIC graspbench PkgConfig::BULLET)

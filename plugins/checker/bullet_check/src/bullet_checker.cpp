@@ -1,4 +1,5 @@
 #include "bullet_checker.hpp"
+#include "rigid_gripper.hpp"
 #include "swept_clearance.hpp"
 
 #include <graspbench/rng.hpp>
@@ -50,6 +51,12 @@ void describe(ParamVisitor& v, CheckConfig& c) {
          "Contact normals within this angle of a patch's first point belong to that patch.");
   v.real("collision_margin_m", c.collision_margin_m, "m", 0.0, 0.01,
          "Margin of every convex shape; Bullet's 0.04 m hull default would float objects.");
+  v.choice("underactuated_model", c.underactuated_model,
+           {{"multibody", UnderactuatedModel::multibody}, {"rigid_bodies", UnderactuatedModel::rigid_bodies}},
+           "Under-actuated hands: one Featherstone multibody, or a kinematic palm with hinged rigid "
+           "phalanges (cheaper, warm-started rows). Parallel jaws are always a multibody.");
+  v.integer("rigid_solver_iterations", c.rigid_solver_iterations, 1, 1000,
+            "Sequential-impulse iterations per step for an under-actuated hand as rigid bodies.");
   v.real("finger_friction", c.finger_friction, "", 0.0, 5.0,
          "Finger and palm friction; Bullet multiplies it with the object's, so 1 gives the object's.");
   v.real("finger_patch_radius_m", c.finger_patch_radius_m, "m", 0.0, 0.05,
@@ -335,8 +342,10 @@ class GraspWorld : public btMultiBodyDynamicsWorld {
   /// The gripper link of a gripper-link/object pair, or -1.
   static int gripper_link(const btCollisionObject* a, const btCollisionObject* b) {
     if (a->getUserIndex() == kRoleObject) std::swap(a, b);
+    if (b->getUserIndex() != kRoleObject) return -1;
     const auto* link = btMultiBodyLinkCollider::upcast(a);
-    return b->getUserIndex() == kRoleObject && link ? link->m_link : -1;
+    if (link) return link->m_link;
+    return a->getUserIndex() == kRolePalm || a->getUserIndex() == kRoleFinger ? RigidGripper::link_of(*a) : -1;
   }
 
   /// Splits one link's points [begin, end) into patches of one normal, each seeded by its first
@@ -421,6 +430,7 @@ class Sim {
 
   ~Sim() {
     // Bullet's world does not own its objects but touches them on destruction: remove first.
+    rigid_.reset();
     for (auto& c : constraints_) world_->removeMultiBodyConstraint(c.get());
     if (gripper_) world_->removeMultiBody(gripper_.get());
     for (auto& c : colliders_) world_->removeCollisionObject(c.get());
@@ -493,6 +503,10 @@ class Sim {
   void add_gripper(const GripperModel& g, const Grasp& grasp, const Eigen::Isometry3d& T_world_base) {
     T_world_base_ = T_world_base;
     const bool parallel = g.type == GripperType::parallel_jaw;
+    if (!parallel && config_.underactuated_model == UnderactuatedModel::rigid_bodies) {
+      add_rigid_gripper(g, T_world_base);
+      return;
+    }
     // Link sizes and open positions: graspbench/gripper_geometry.hpp (shared with wrench_check).
     const int fingers = parallel ? 2 : 2 * 2;  // parallel: 2 pads; under-actuated: 2 x (proximal, distal)
     const int links = kFirstFingerLink + fingers;
@@ -642,14 +656,54 @@ class Sim {
     gripper_->updateCollisionObjectWorldTransforms(q_scratch, v_scratch);
   }
 
+  /// The under-actuated hand in maximal coordinates (rigid_gripper.hpp): a kinematic palm on
+  /// the gantry's path, hinged rigid phalanges, fewer iterations (its contact rows start from
+  /// the last step's impulses).
+  void add_rigid_gripper(const GripperModel& g, const Eigen::Isometry3d& T_world_base) {
+    RigidGripperSpec spec;
+    spec.time_step_s = config_.time_step_s;
+    spec.margin_m = config_.collision_margin_m;
+    spec.finger_link_mass_kg = config_.finger_link_mass_kg;
+    spec.finger_armature_kgm2 = config_.finger_armature_kgm2;
+    spec.close_speed_radps = config_.underactuated_close_speed_radps;
+    spec.distal_speed_ratio = config_.distal_speed_ratio;
+    spec.distal_torque_ratio = config_.distal_torque_ratio;
+    spec.proximal_max_angle_rad = config_.proximal_max_angle_rad;
+    spec.distal_max_angle_rad = config_.distal_max_angle_rad;
+    spec.couple_fingers = config_.couple_fingers;
+    spec.coupling_max_impulse_nms = config_.gantry_max_force_n * config_.time_step_s;
+    spec.group = kGroupGripper;
+    spec.mask = kGroupStatic | kGroupObject;
+    auto dress = [this](btCollisionObject& part, btPolyhedralConvexShape& shape, bool finger) {
+      dress_part(part, shape, finger ? kRoleFinger : kRolePalm, config_.finger_friction);
+    };
+    rigid_ = std::make_unique<RigidGripper>(*world_, spec, g, T_world_base, dress);
+    lift_axis_base_ = rigid_->lift_axis_base();
+    for (int l = RigidGripper::kFirstFingerLink; l < RigidGripper::kLinks; ++l) {
+      FingerJoint j;
+      j.link = l;
+      j.close_speed = rigid_->close_speed(l);
+      fingers_.push_back(j);
+    }
+    btContactSolverInfo& info = world_->getSolverInfo();
+    info.m_numIterations = config_.rigid_solver_iterations;
+    // Two friction directions a point (the multibody rows' cone has both): with one, Bullet's
+    // default, a still contact resists sliding along one arbitrary tangent only.
+    info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+  }
+
   /// Gantry targets: lift along world +z and approach along z_G from the base [m, m/s].
   void set_gantry(double lift_m, double lift_mps, double approach_m, double approach_mps) {
+    if (rigid_) {
+      rigid_->set_palm_path(lift_m, approach_m);  // the path itself: Bullet derives the speed
+      return;
+    }
     gantry_[0]->setPositionTarget(btScalar(lift_m), btScalar(config_.gantry_gain));
     gantry_[0]->setVelocityTarget(btScalar(lift_mps), 1.0);
     gantry_[1]->setPositionTarget(btScalar(approach_m), btScalar(config_.gantry_gain));
     gantry_[1]->setVelocityTarget(btScalar(approach_mps), 1.0);
   }
-  double approach_position() const { return gripper_->getJointPos(kPalmLink); }
+  double approach_position() const { return joint_position(kPalmLink); }
 
   /// Smallest distance [m] (capped at search_m) from the volumes the gripper's colliders sweep
   /// while the palm translates from where it is to `approach_end_m` along z_G, to the table,
@@ -693,6 +747,7 @@ class Sim {
   /// The palm at rest at `approach_m` along z_G, gantry targets there: the state a clear
   /// approach ends in, without simulating it.
   void place_palm_at_rest(double approach_m) {
+    if (rigid_) return rigid_->place_at_rest(approach_m);
     gripper_->setJointPos(kPalmLink, btScalar(approach_m));
     for (int l = 0; l < gripper_->getNumLinks(); ++l) gripper_->setJointVel(l, 0);
     set_gantry(0.0, 0.0, approach_m, 0.0);
@@ -703,16 +758,18 @@ class Sim {
   }
   /// Palm (grasp-frame origin) displacement from the base, base axes [m].
   Eigen::Vector3d gantry_displacement_base() const {
-    return lift_axis_base_ * gripper_->getJointPos(kLiftLink) + Eigen::Vector3d::UnitZ() * gripper_->getJointPos(kPalmLink);
+    return lift_axis_base_ * joint_position(kLiftLink) + Eigen::Vector3d::UnitZ() * joint_position(kPalmLink);
   }
 
   void hold_fingers_open() {
+    if (rigid_) return rigid_->hold_open();
     for (auto& j : fingers_) {
       j.motor->setPositionTarget(btScalar(j.open_position), 0.3);
       j.motor->setVelocityTarget(0.0, 1.0);
     }
   }
   void close_fingers() {
+    if (rigid_) return rigid_->close();
     for (auto& j : fingers_) {
       j.motor->setPositionTarget(0.0, 0.0);  // pure velocity control, force-limited
       j.motor->setVelocityTarget(btScalar(j.close_speed), 1.0);
@@ -721,7 +778,7 @@ class Sim {
   /// The finger joints' positions, in closing order [m or rad].
   std::vector<double> finger_positions() const {
     std::vector<double> q;
-    for (const auto& j : fingers_) q.push_back(gripper_->getJointPos(j.link));
+    for (const auto& j : fingers_) q.push_back(joint_position(j.link));
     return q;
   }
   /// True when every finger joint has moved less than `fraction` x its commanded speed x
@@ -730,13 +787,16 @@ class Sim {
   /// than 5 % of its closing speed from step to step while it makes no progress.
   bool fingers_stalled_since(const std::vector<double>& q_then, double fraction, double window_s) const {
     for (std::size_t k = 0; k < fingers_.size(); ++k) {
-      const double moved = std::abs(gripper_->getJointPos(fingers_[k].link) - q_then[k]);
+      const double moved = std::abs(joint_position(fingers_[k].link) - q_then[k]);
       if (moved > fraction * std::abs(fingers_[k].close_speed) * window_s) return false;
     }
     return true;
   }
 
-  void step() { world_->stepSimulation(btScalar(config_.time_step_s), 0, btScalar(config_.time_step_s)); }
+  void step() {
+    if (rigid_) rigid_->before_step();
+    world_->stepSimulation(btScalar(config_.time_step_s), 0, btScalar(config_.time_step_s));
+  }
   /// A step's solver iterations stop once one iteration changes the impulses by less than this,
   /// squared and summed over the rows (Bullet's least-squares residual; 0: always all iterations).
   void set_residual_threshold(double r) { world_->getSolverInfo().m_leastSquaresResidualThreshold = btScalar(r); }
@@ -779,8 +839,7 @@ class Sim {
         if (pm->getContactPoint(c).getDistance() < distance) {
           *role_a = b0->getUserIndex();
           *role_b = b1->getUserIndex();
-          const auto* link = btMultiBodyLinkCollider::upcast(b0);
-          *link_a = link ? link->m_link : -1;
+          *link_a = link_index(*b0);
           return true;
         }
       }
@@ -788,7 +847,7 @@ class Sim {
     return false;
   }
 
-  Eigen::Isometry3d T_world_link(int link) const { return to_eigen(gripper_->getLink(link).m_collider->getWorldTransform()); }
+  Eigen::Isometry3d T_world_link(int link) const { return to_eigen(link_object(link).getWorldTransform()); }
   /// The grasp frame carried by the palm (what the object's slip is measured against).
   Eigen::Isometry3d T_world_palm_grasp() const {
     Eigen::Isometry3d T = T_world_base_;
@@ -796,18 +855,18 @@ class Sim {
     return T;
   }
 
-  double joint_position(int link) const { return gripper_->getJointPos(link); }
+  double joint_position(int link) const { return rigid_ ? rigid_->joint_position(link) : gripper_->getJointPos(link); }
   /// The collision box of a gripper link as simulated: pose, full size including the margin.
   ColliderBox collider_box(int link) const {
-    const btMultiBodyLinkCollider* col = gripper_->getLink(link).m_collider;
-    const auto* box = static_cast<const btBoxShape*>(col->getCollisionShape());
+    const btCollisionObject& col = link_object(link);
+    const auto* box = static_cast<const btBoxShape*>(col.getCollisionShape());
     ColliderBox b;
     b.name = link == kPalmLink ? "palm" : "finger_link_" + std::to_string(link - kFirstFingerLink);
-    b.T_base_box = T_world_base_.inverse() * to_eigen(col->getWorldTransform());
+    b.T_base_box = T_world_base_.inverse() * to_eigen(col.getWorldTransform());
     b.size_m = 2.0 * to_eigen(box->getHalfExtentsWithMargin());
     return b;
   }
-  int link_count() const { return gripper_->getNumLinks(); }
+  int link_count() const { return rigid_ ? RigidGripper::kLinks : gripper_->getNumLinks(); }
   btRigidBody* object() { return object_; }
 
  private:
@@ -816,21 +875,36 @@ class Sim {
     double lower, upper;
   };
 
-  void add_collider(int link, btPolyhedralConvexShape* shape, Role role, int group, int mask, double friction) {
-    if (config_.polyhedral_contact_max_vertices > 0) shape->initializePolyhedralFeatures();
-    auto col = std::make_unique<btMultiBodyLinkCollider>(gripper_.get(), link);
-    col->setCollisionShape(shape);
-    col->setUserIndex(role);
-    col->setFriction(btScalar(friction));
+  /// The link of a gripper part (multibody link collider or rigid part), or -1.
+  static int link_index(const btCollisionObject& o) {
+    if (const auto* link = btMultiBodyLinkCollider::upcast(&o)) return link->m_link;
+    const int role = o.getUserIndex();
+    return role == kRolePalm || role == kRoleFinger ? RigidGripper::link_of(o) : -1;
+  }
+  const btCollisionObject& link_object(int link) const {
+    return rigid_ ? rigid_->part(link) : *gripper_->getLink(link).m_collider;
+  }
+
+  /// The surface of a gripper part, whichever model carries it.
+  void dress_part(btCollisionObject& col, btPolyhedralConvexShape& shape, Role role, double friction) {
+    if (config_.polyhedral_contact_max_vertices > 0) shape.initializePolyhedralFeatures();
+    col.setCollisionShape(&shape);
+    col.setUserIndex(role);
+    col.setFriction(btScalar(friction));
     // Soft finger: Bullet combines spinning friction as s_a mu_b + s_b mu_a, so with none on
     // the object each finger contact point resists torsion up to (2/3) r mu_object x its normal
     // force: a uniformly pressed disc of the declared patch radius.
     if (role == kRoleFinger) {
-      col->setSpinningFriction(btScalar(2.0 / 3.0 * config_.finger_patch_radius_m * friction));
+      col.setSpinningFriction(btScalar(2.0 / 3.0 * config_.finger_patch_radius_m * friction));
     }
     // Friction anchors keep the grip under shaking (shared/notes/bullet.md).
-    col->setCollisionFlags(col->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
-    col->setActivationState(DISABLE_DEACTIVATION);
+    col.setCollisionFlags(col.getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
+    col.setActivationState(DISABLE_DEACTIVATION);
+  }
+
+  void add_collider(int link, btPolyhedralConvexShape* shape, Role role, int group, int mask, double friction) {
+    auto col = std::make_unique<btMultiBodyLinkCollider>(gripper_.get(), link);
+    dress_part(*col, *shape, role, friction);
     world_->addCollisionObject(col.get(), group, mask);
     gripper_->getLink(link).m_collider = col.get();
     colliders_.push_back(std::move(col));
@@ -858,6 +932,7 @@ class Sim {
   Eigen::Vector3d lift_axis_base_ = Eigen::Vector3d::UnitZ();
   btRigidBody* object_ = nullptr;
   std::shared_ptr<const ObjectShapes> object_shapes_;  // shared, outlives this world's bodies
+  std::unique_ptr<RigidGripper> rigid_;  // the under-actuated hand as rigid bodies, or null
   Eigen::Isometry3d T_object_body_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d T_world_base_ = Eigen::Isometry3d::Identity();
 };

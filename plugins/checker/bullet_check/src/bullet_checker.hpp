@@ -14,6 +14,13 @@
 
 namespace graspbench::bullet_check {
 
+/// How an under-actuated hand is simulated (docs/physics_check.md, "Speed work (session 4): the
+/// under-actuated hand as rigid bodies").
+enum class UnderactuatedModel {
+  multibody,     ///< one Featherstone multibody: gantry joints, palm and phalanges as links
+  rigid_bodies,  ///< a kinematic palm and hinged rigid phalanges (maximal coordinates)
+};
+
 /// Every number the check uses. Defaults are the plugin's declared defaults (see param_specs()).
 struct CheckConfig {
   // Integration (fixed, so runs are bit-for-bit repeatable).
@@ -33,6 +40,9 @@ struct CheckConfig {
   int polyhedral_contact_max_vertices = 64;
 
   // Gripper model.
+  UnderactuatedModel underactuated_model = UnderactuatedModel::multibody;
+  /// Solver iterations per step when the hand is rigid bodies (warm-started contact rows) [-].
+  int rigid_solver_iterations = 30;
   double finger_friction = 1.0;        ///< finger/palm Coulomb coefficient; Bullet multiplies it with the object's [-]
   /// Radius of a finger pad's contact patch (soft finger) [m]. Each finger contact point gets
   /// a torsional friction limit of (2/3) mu r per unit normal force (uniform pressure on a disc),
