@@ -136,8 +136,14 @@ btRigidBody* RigidGripper::add_body(double mass_kg, const Eigen::Vector3d& size_
   btVector3 inertia(0, 0, 0);
   if (mass_kg > 0) {
     box->calculateLocalInertia(btScalar(mass_kg), inertia);
-    // Reflected actuator inertia about the hinge (x) axis, as the multibody's armature.
-    inertia.setX(inertia.x() + btScalar(armature_x_kgm2));
+    // Reflected actuator inertia about the hinge (x) axis, as the multibody's armature. The
+    // same is added about y and z: the palm never rotates and both hinges share the x axis, so
+    // a phalanx only ever turns about x and its moments about y and z do not enter the exact
+    // motion. They do enter the iterative solve: a 2 cm pad's own moment about its long axis
+    // (~3e-6 kg m^2) against a 200 N contact an edge away leaves the hinge rows so
+    // ill-conditioned that 30 cold-started iterations let the finger twist by tens of degrees
+    // (measured, 2F-85 on a cylinder).
+    inertia += btVector3(btScalar(armature_x_kgm2), btScalar(armature_x_kgm2), btScalar(armature_x_kgm2));
   }
   motion_states_.push_back(std::make_unique<btDefaultMotionState>(bt(T_world_body)));
   btRigidBody::btRigidBodyConstructionInfo info(btScalar(mass_kg), motion_states_.back().get(), box.get(), inertia);
