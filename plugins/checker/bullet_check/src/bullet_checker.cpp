@@ -57,6 +57,9 @@ void describe(ParamVisitor& v, CheckConfig& c) {
            "phalanges (cheaper, warm-started rows). Parallel jaws are always a multibody.");
   v.integer("rigid_solver_iterations", c.rigid_solver_iterations, 1, 1000,
             "Sequential-impulse iterations per step for an under-actuated hand as rigid bodies.");
+  v.real("rigid_joint_warm_start", c.rigid_joint_warm_start, "", 0.0, 1.0,
+         "Rigid-body hand: joint rows start each step from this fraction of their last impulse "
+         "(Bullet warm-starts contact rows by 0.85, joint rows not at all: 0).");
   v.real("finger_friction", c.finger_friction, "", 0.0, 5.0,
          "Finger and palm friction; Bullet multiplies it with the object's, so 1 gives the object's.");
   v.real("finger_patch_radius_m", c.finger_patch_radius_m, "m", 0.0, 0.05,
@@ -672,6 +675,7 @@ class Sim {
     spec.distal_max_angle_rad = config_.distal_max_angle_rad;
     spec.couple_fingers = config_.couple_fingers;
     spec.coupling_max_impulse_nms = config_.gantry_max_force_n * config_.time_step_s;
+    spec.joint_warm_start_factor = config_.rigid_joint_warm_start;
     spec.group = kGroupGripper;
     spec.mask = kGroupStatic | kGroupObject;
     auto dress = [this](btCollisionObject& part, btPolyhedralConvexShape& shape, bool finger) {

@@ -40,9 +40,12 @@ struct CheckConfig {
   int polyhedral_contact_max_vertices = 64;
 
   // Gripper model.
-  UnderactuatedModel underactuated_model = UnderactuatedModel::multibody;
+  UnderactuatedModel underactuated_model = UnderactuatedModel::rigid_bodies;
   /// Solver iterations per step when the hand is rigid bodies (warm-started contact rows) [-].
   int rigid_solver_iterations = 30;
+  /// Rigid-body hand: its joint rows start each step from this fraction of their last impulse,
+  /// as Bullet's contact rows do (0.85); 0: Bullet's cold start of joint rows [-].
+  double rigid_joint_warm_start = 0.85;
   double finger_friction = 1.0;        ///< finger/palm Coulomb coefficient; Bullet multiplies it with the object's [-]
   /// Radius of a finger pad's contact patch (soft finger) [m]. Each finger contact point gets
   /// a torsional friction limit of (2/3) mu r per unit normal force (uniform pressure on a disc),

@@ -24,10 +24,11 @@ Eigen::Isometry3d translation(const Eigen::Vector3d& p) {
 constexpr double kErp = 0.2;
 // The multibody motor's hold-open gain: fraction of the angle error corrected per step.
 constexpr double kHoldGain = 0.3;
-// Rolling friction of a finger part [m]. Bullet adds a rigid contact's torsional row only
-// together with two rolling rows, and only when the rolling coefficient is positive; this one is
-// a million times below any pad's rolling resistance (the patch's points carry that), so the
-// rows exist for the torsion and bound rolling by ~1e-6 N m per N.
+// Rolling friction of a finger part [m]. Bullet adds a rigid contact's torsional (soft-finger)
+// row only when the combined rolling coefficient is positive, and then two rolling rows with it;
+// the parts' anisotropic rolling friction of zero removes those two (their axes scale to zero),
+// so this value only switches the torsional row on. A pad's resistance to rolling comes from
+// its patch's several points, as in the multibody model, which has no rolling rows either.
 constexpr double kFingerRollingFriction_m = 1e-6;
 
 }  // namespace
@@ -36,11 +37,41 @@ AngularRow::AngularRow(btRigidBody& a, btRigidBody& b, const btVector3& axis_a, 
                        btScalar ratio)
     : btTypedConstraint(MAX_CONSTRAINT_TYPE, a, b), axis_a_(axis_a), axis_b_(axis_b), ratio_(ratio) {}
 
-void AngularRow::set(bool active, btScalar target_radps, btScalar lower_nms, btScalar upper_nms) {
+void AngularRow::set(bool active, btScalar target_radps, btScalar lower_nms, btScalar upper_nms,
+                     btScalar warm_factor) {
+  // The last step's total: what was applied before its solve plus what its row added.
+  const btScalar last = active_ ? warm_ + m_appliedImpulse : btScalar(0);
   active_ = active;
   target_ = target_radps;
-  lower_ = lower_nms;
-  upper_ = upper_nms;
+  warm_ = active ? btMin(btMax(warm_factor * last, lower_nms), upper_nms) : btScalar(0);
+  lower_ = lower_nms - warm_;
+  upper_ = upper_nms - warm_;
+  m_appliedImpulse = 0;
+  if (warm_ != 0) {
+    m_rbA.applyTorqueImpulse(m_rbA.getWorldTransform().getBasis() * axis_a_ * warm_);
+    m_rbB.applyTorqueImpulse(m_rbB.getWorldTransform().getBasis() * axis_b_ * (ratio_ * warm_));
+  }
+}
+
+JointWarmStart::JointWarmStart(btTypedConstraint& joint) : joint_(joint) {
+  joint_.setJointFeedback(&feedback_);
+  feedback_.m_appliedForceBodyA.setZero();
+  feedback_.m_appliedTorqueBodyA.setZero();
+  feedback_.m_appliedForceBodyB.setZero();
+  feedback_.m_appliedTorqueBodyB.setZero();
+}
+
+void JointWarmStart::before_step(btScalar dt, btScalar warm_factor) {
+  pa_ = warm_factor * (pa_ + feedback_.m_appliedForceBodyA * dt);
+  la_ = warm_factor * (la_ + feedback_.m_appliedTorqueBodyA * dt);
+  pb_ = warm_factor * (pb_ + feedback_.m_appliedForceBodyB * dt);
+  lb_ = warm_factor * (lb_ + feedback_.m_appliedTorqueBodyB * dt);
+  btRigidBody& a = joint_.getRigidBodyA();
+  btRigidBody& b = joint_.getRigidBodyB();
+  a.applyCentralImpulse(pa_);
+  a.applyTorqueImpulse(la_);
+  b.applyCentralImpulse(pb_);
+  b.applyTorqueImpulse(lb_);
 }
 
 void AngularRow::getInfo1(btConstraintInfo1* info) {
@@ -153,7 +184,10 @@ btRigidBody* RigidGripper::add_body(double mass_kg, const Eigen::Vector3d& size_
   btRigidBody* body = bodies_.back().get();
   if (mass_kg <= 0) body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
   dress(*body, *box, mass_kg > 0);
-  if (mass_kg > 0) body->setRollingFriction(btScalar(kFingerRollingFriction_m));
+  if (mass_kg > 0) {
+    body->setRollingFriction(btScalar(kFingerRollingFriction_m));
+    body->setAnisotropicFriction(btVector3(0, 0, 0), btCollisionObject::CF_ANISOTROPIC_ROLLING_FRICTION);
+  }
   body->setActivationState(DISABLE_DEACTIVATION);
   body->setUserIndex2(link);
   world_.addRigidBody(body, spec_.group, spec_.mask);
@@ -166,7 +200,8 @@ void RigidGripper::add_joint(Joint j, const Eigen::Vector3d& pivot_parent, const
   // Hinge frames: z along the joint axis (+-x of the parent), at the pivot in each body.
   const btQuaternion z_to_axis(btVector3(0, 1, 0), btScalar(j.axis_parent.x() > 0 ? M_PI_2 : -M_PI_2));
   btTransform frame_parent(z_to_axis, bt(pivot_parent)), frame_child(z_to_axis, bt(pivot_child));
-  keep(std::make_unique<btHingeConstraint>(*j.parent, *j.child, frame_parent, frame_child));
+  auto* hinge = keep(std::make_unique<btHingeConstraint>(*j.parent, *j.child, frame_parent, frame_child));
+  hinge_warm_.push_back(std::make_unique<JointWarmStart>(*hinge));
   // Rows with the child's hinge axis first: w_child . n - w_parent . n = qdot.
   auto row = [&]() {
     return keep(std::make_unique<AngularRow>(*j.child, *j.parent, j.axis_parent, j.axis_parent, btScalar(-1)));
@@ -213,23 +248,25 @@ double RigidGripper::angle(const Joint& j) const {
 void RigidGripper::before_step() {
   const double dt = spec_.time_step_s;
   const btScalar inf = SIMD_INFINITY;
+  const btScalar w = btScalar(spec_.joint_warm_start_factor);
+  for (auto& h : hinge_warm_) h->before_step(btScalar(dt), w);
   for (const Joint& j : joints_) {
     const double q = angle(j);
     // Force-limited velocity servo (closing) or the multibody's hold-open position servo.
     const double target = closing_ ? j.close_speed : kHoldGain * (0.0 - q) / dt;
-    j.motor->set(true, btScalar(target), btScalar(-j.max_impulse), btScalar(j.max_impulse));
+    j.motor->set(true, btScalar(target), btScalar(-j.max_impulse), btScalar(j.max_impulse), w);
     // Stops, speculative as the multibody's: a gap may close within the step, a violation
     // is corrected by kErp per step.
     const double gap_lower = q - j.lower, gap_upper = j.upper - q;
     const double reach_lower = gap_lower >= 0 ? gap_lower : kErp * gap_lower;
     const double reach_upper = gap_upper >= 0 ? gap_upper : kErp * gap_upper;
-    j.stop_lower->set(true, btScalar(-reach_lower / dt), 0, inf);
-    j.stop_upper->set(true, btScalar(reach_upper / dt), -inf, 0);
+    j.stop_lower->set(true, btScalar(-reach_lower / dt), 0, inf, w);
+    j.stop_upper->set(true, btScalar(reach_upper / dt), -inf, 0, w);
   }
   if (coupling_) {
     const double error = angle(joints_[2]) - angle(joints_[0]);
     coupling_->set(true, btScalar(kErp * error / dt), btScalar(-spec_.coupling_max_impulse_nms),
-                   btScalar(spec_.coupling_max_impulse_nms));
+                   btScalar(spec_.coupling_max_impulse_nms), w);
   }
 }
 

@@ -27,8 +27,10 @@ class AngularRow : public btTypedConstraint {
  public:
   AngularRow(btRigidBody& a, btRigidBody& b, const btVector3& axis_a, const btVector3& axis_b, btScalar ratio);
 
-  /// This step's target and impulse bounds; `active` false: no row this step.
-  void set(bool active, btScalar target_radps, btScalar lower_nms, btScalar upper_nms);
+  /// This step's target and impulse bounds; `active` false: no row this step. The row starts
+  /// from `warm_factor` x its last total impulse (clamped to the bounds), applied to the bodies
+  /// before the solve: Bullet's solver warm-starts contact rows but starts joint rows at zero.
+  void set(bool active, btScalar target_radps, btScalar lower_nms, btScalar upper_nms, btScalar warm_factor);
 
   void getInfo1(btConstraintInfo1* info) override;
   void getInfo2(btConstraintInfo2* info) override;
@@ -40,6 +42,22 @@ class AngularRow : public btTypedConstraint {
   btScalar ratio_;
   bool active_ = false;
   btScalar target_ = 0, lower_ = 0, upper_ = 0;
+  btScalar warm_ = 0;  ///< impulse applied before this step's solve [N m s]
+};
+
+/// Warm start of a Bullet joint's rows (a hinge's five): its last total wrench on each body,
+/// times the warm-start factor, applied as an impulse before the solve; the rows then solve
+/// for the rest. Exact for bilateral rows, whose impulses are unbounded.
+class JointWarmStart {
+ public:
+  explicit JointWarmStart(btTypedConstraint& joint);
+  void before_step(btScalar dt, btScalar warm_factor);
+
+ private:
+  btTypedConstraint& joint_;
+  btJointFeedback feedback_;                  ///< the rows' last residual (force, torque) [N, N m]
+  btVector3 pa_{0, 0, 0}, la_{0, 0, 0};      ///< impulse applied to body A, linear and angular
+  btVector3 pb_{0, 0, 0}, lb_{0, 0, 0};      ///< the same for body B
 };
 
 /// What the rigid gripper takes from the check's configuration [SI units].
@@ -55,6 +73,8 @@ struct RigidGripperSpec {
   double distal_max_angle_rad = 0;
   bool couple_fingers = true;
   double coupling_max_impulse_nms = 0;  ///< impulse bound of the coupling row per step
+  /// Joint rows start from this fraction of their last impulse (0: cold start, Bullet's) [-].
+  double joint_warm_start_factor = 0.85;
   int group = 0, mask = 0;              ///< collision filter of every gripper part
 };
 
@@ -129,6 +149,7 @@ class RigidGripper {
   std::array<btRigidBody*, kLinks> links_{};
   std::vector<Joint> joints_;  ///< joints 2..5 in link order
   AngularRow* coupling_ = nullptr;
+  std::vector<std::unique_ptr<JointWarmStart>> hinge_warm_;
 };
 
 }  // namespace graspbench::bullet_check
