@@ -21,7 +21,7 @@ graspbench_add_plugin(bullet_check SOURCES src/plugin.cpp LIBRARIES bullet_check
 
 graspbench_add_gtest(bullet_check_test
   SOURCES test/test_support.cpp test/convex_decomposition_test.cpp test/bullet_checker_test.cpp
-          test/gripper_envelope_test.cpp test/swept_clearance_test.cpp
+          test/gripper_envelope_test.cpp test/swept_clearance_test.cpp test/rigid_gripper_test.cpp
   LIBRARIES bullet_check_core)
 
 graspbench_add_benchmark(bullet_check_bench

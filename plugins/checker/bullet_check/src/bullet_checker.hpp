@@ -42,7 +42,7 @@ struct CheckConfig {
   // Gripper model.
   UnderactuatedModel underactuated_model = UnderactuatedModel::rigid_bodies;
   /// Solver iterations per step when the hand is rigid bodies (warm-started contact rows) [-].
-  int rigid_solver_iterations = 30;
+  int rigid_solver_iterations = 25;
   /// Rigid-body hand: its joint rows start each step from this fraction of their last impulse,
   /// as Bullet's contact rows do (0.85); 0: Bullet's cold start of joint rows [-].
   double rigid_joint_warm_start = 0.85;
