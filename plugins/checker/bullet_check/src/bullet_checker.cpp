@@ -1,6 +1,7 @@
 #include "bullet_checker.hpp"
 #include "rigid_gripper.hpp"
 #include "swept_clearance.hpp"
+#include "table_contact.hpp"
 
 #include <graspbench/rng.hpp>
 #include <graspbench/error.hpp>
@@ -418,11 +419,18 @@ class GraspWorld : public btMultiBodyDynamicsWorld {
 
 /// Everything Bullet needs for one check. Built fresh per check, so no state carries over and
 /// a run depends on its inputs only (determinism).
+// A hull takes the table's half-space path only while all its vertices are this far inside the
+// top face's edges and less than this below its plane: more than any penetration of a resting or
+// pushed piece (the solver holds them near the 1 mm margin), so the top face is then the box's
+// nearest feature and its normal the contact normal (table_contact.hpp).
+constexpr double kTableEdgeGuard_m = 0.01;
+
 class Sim {
  public:
   explicit Sim(const CheckConfig& config) : config_(config) {
     collision_config_ = std::make_unique<btDefaultCollisionConfiguration>();
     dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_config_.get());
+    table_contact_ = std::make_unique<TableContact>(*dispatcher_, *collision_config_, kTableEdgeGuard_m);
     broadphase_ = std::make_unique<btDbvtBroadphase>();
     solver_ = std::make_unique<btMultiBodyConstraintSolver>();
     world_ = std::make_unique<GraspWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), collision_config_.get());
@@ -458,13 +466,24 @@ class Sim {
     return body;
   }
 
-  void add_static_box(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& T_world_centre, double friction) {
+  btRigidBody* add_static_box(const Eigen::Vector3d& size_m, const Eigen::Isometry3d& T_world_centre, double friction) {
     auto box = std::make_unique<btBoxShape>(to_bt(0.5 * size_m));
     box->setMargin(btScalar(config_.collision_margin_m));
     if (config_.polyhedral_contact_max_vertices > 0) box->initializePolyhedralFeatures();
     btCollisionShape* shape = keep(std::move(box));
-    add_static(shape, T_world_centre, friction);
+    return add_static(shape, T_world_centre, friction);
   }
+
+  /// The table: a box under its top face whose hull contacts over the top's interior are found
+  /// as against a half-space (table_contact.hpp; the same contacts without GJK).
+  void add_table(const Table& table) {
+    Eigen::Isometry3d T_world_centre = table.T_world_top;
+    T_world_centre.translation() -= table.T_world_top.linear().col(2) * (0.5 * table.thickness_m);
+    table_contact_->set_table(
+        add_static_box(Eigen::Vector3d(table.size_m.x(), table.size_m.y(), table.thickness_m), T_world_centre,
+                       table.friction));
+  }
+  const TableContactCounts& table_contact_counts() const { return table_contact_->counts(); }
 
   void add_static_mesh(const Mesh& mesh, const Eigen::Isometry3d& T_world_mesh, double friction) {
     auto tri = std::make_unique<btTriangleMesh>();
@@ -921,6 +940,7 @@ class Sim {
   const CheckConfig& config_;
   std::unique_ptr<btDefaultCollisionConfiguration> collision_config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
+  std::unique_ptr<TableContact> table_contact_;  // outlives the world: its pairs' algorithms use it
   std::unique_ptr<btDbvtBroadphase> broadphase_;
   std::unique_ptr<btMultiBodyConstraintSolver> solver_;
   std::unique_ptr<GraspWorld> world_;
@@ -1052,13 +1072,7 @@ CheckResult run_check(const CheckConfig& config, const CheckRequest& request, Rn
     const auto t_setup = Clock::now();
     const auto decomposition = cached_decomposition(target.model, config.decomposition);
     Sim sim(config);
-    if (scene.table) {
-      const Table& table = *scene.table;
-      Eigen::Isometry3d T_world_centre = table.T_world_top;
-      T_world_centre.translation() -= table.T_world_top.linear().col(2) * (0.5 * table.thickness_m);
-      sim.add_static_box(Eigen::Vector3d(table.size_m.x(), table.size_m.y(), table.thickness_m), T_world_centre,
-                         table.friction);
-    }
+    if (scene.table) sim.add_table(*scene.table);
     for (const auto& ob : scene.obstacles) {
       if (ob.mesh) {
         sim.add_static_mesh(*ob.mesh, ob.T_world_obstacle, 0.8);
@@ -1147,6 +1161,8 @@ CheckResult run_check(const CheckConfig& config, const CheckRequest& request, Rn
       diag.values["hidden_points_per_step"] =
           step_index > 0 ? static_cast<double>(sim.solver_hidden_points()) / step_index : 0.0;
       diag.values["simulated_s"] = step_index * dt;
+      diag.values["table_half_space_tests"] = static_cast<double>(sim.table_contact_counts().half_space);
+      diag.values["table_box_tests"] = static_cast<double>(sim.table_contact_counts().bullet);
       return result;
     };
 
