@@ -153,4 +153,27 @@ double hull_clearance_m(const std::vector<btVector3>& points_world, const std::v
   return search.best();
 }
 
+ClearPrefix clear_prefix(const std::function<double(double)>& margin_m, double max_travel_m, double resolution_m) {
+  ClearPrefix out;
+  double lo = 0.0, hi = max_travel_m;  // lo proved clear (or 0), hi not proved
+  auto test = [&](double s) {
+    ++out.tests;
+    return margin_m(s);
+  };
+  const double m0 = test(0.0);
+  if (m0 < 0) return out;
+  lo = std::min(hi, m0);
+  while (hi - lo > resolution_m) {
+    const double s = 0.5 * (lo + hi);
+    const double m = test(s);
+    if (m >= 0) {
+      lo = std::min(hi, s + m);
+    } else {
+      hi = s;
+    }
+  }
+  out.travel_m = lo;
+  return out;
+}
+
 }  // namespace graspbench::bullet_check

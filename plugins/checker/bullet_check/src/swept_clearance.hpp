@@ -7,6 +7,7 @@
 
 #include <btBulletCollisionCommon.h>
 
+#include <functional>
 #include <vector>
 
 namespace graspbench::bullet_check {
@@ -35,5 +36,20 @@ struct ClearanceObstacle {
 /// itself), so the minimum is exact. Throws Error for a shape type it cannot measure.
 double hull_clearance_m(const std::vector<btVector3>& points_world, const std::vector<ClearanceObstacle>& obstacles,
                         double search_m);
+
+/// How far a sweep can be proved clear, and with how many clearance tests.
+struct ClearPrefix {
+  double travel_m = 0;  ///< a travel whose whole sweep (0 to travel_m) is proved clear [m]
+  int tests = 0;
+};
+
+/// The longest travel in [0, max_travel_m] whose sweep the tests prove clear, to within
+/// resolution_m. `margin_m(s)`: a lower bound of the sweep's clearance over travel 0..s minus
+/// the clearance it needs (clear: >= 0); each call is one test. The true clearance of a
+/// translating body's sweep drops by at most ds when its travel grows by ds (the longer sweep
+/// lies within ds of the shorter), so a test at s with margin m >= 0 proves travel s + m clear:
+/// bisection that jumps by each clear test's margin. travel_m 0: not even the start is clear.
+/// The caller knows max_travel_m is not clear (else it skips the whole sweep); it is not tested.
+ClearPrefix clear_prefix(const std::function<double(double)>& margin_m, double max_travel_m, double resolution_m);
 
 }  // namespace graspbench::bullet_check

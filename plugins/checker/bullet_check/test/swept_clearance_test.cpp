@@ -140,5 +140,49 @@ TEST(SweptClearance, NothingWithinTheSearchDistanceGivesTheSearchDistance) {
   EXPECT_NEAR(d, 0.007, kTol);
 }
 
+
+// ---- The clear prefix of a sweep: the longest travel whose swept volume keeps the clearance.
+
+ClearPrefix cube_prefix(const btCollisionShape& shape, const btTransform& T, double required_m, double resolution_m) {
+  return clear_prefix(
+      [&](double travel_m) {
+        return sweep_clearance(shape, T, btVector3(0, 0, btScalar(travel_m))) - required_m;
+      },
+      0.1, resolution_m);
+}
+
+TEST(SweptClearancePrefix, BlockAheadBesideThePathIsReachedAfterAKnownTravel) {
+  // A block whose -x face is 2 mm beside the cube's path (x = 1.2 cm) and whose bottom is at
+  // z = 6 cm: the cube's top (1 cm + s) comes within 3 mm of the block's lower edge when
+  // (5 cm - s)^2 + (2 mm)^2 = (3 mm)^2, at s* = 5 cm - sqrt(5) mm.
+  btBoxShape block(btVector3(0.01f, 0.05f, 0.01f));
+  const btTransform T = at(0.022, 0, 0.07);
+  const double s_star = 0.05 - std::sqrt(5.0) * 1e-3;
+  const ClearPrefix p = cube_prefix(block, T, 0.003, 1e-5);
+  EXPECT_LE(p.travel_m, s_star + kTol);
+  EXPECT_GE(p.travel_m, s_star - 1e-5 - kTol);
+  EXPECT_LE(p.tests, 16);  // bisection of 10 cm to 10 um, less what the margins jump
+  // What it proves clear is clear, and a little more travel is not.
+  EXPECT_GE(sweep_clearance(block, T, btVector3(0, 0, btScalar(p.travel_m))), 0.003 - kTol);
+  EXPECT_LT(sweep_clearance(block, T, btVector3(0, 0, btScalar(s_star + 1e-4))), 0.003);
+}
+
+TEST(SweptClearancePrefix, PlateStraightAheadIsProvedByTheFirstMargin) {
+  // A plate 4 cm above the cube's top: travel 4 cm - 3 mm keeps 3 mm, exactly what the first
+  // test's margin (clearance 4 cm less 3 mm) proves; the bisection only confirms it.
+  btBoxShape plate(btVector3(0.05f, 0.05f, 0.001f));
+  const ClearPrefix p = cube_prefix(plate, at(0, 0, 0.051), 0.003, 1e-4);
+  EXPECT_NEAR(p.travel_m, 0.037, 1e-4 + kTol);
+  EXPECT_LE(p.travel_m, 0.037 + kTol);
+}
+
+TEST(SweptClearancePrefix, ObstacleWithinTheClearanceAtTheStartGivesNoPrefix) {
+  // 2 mm beside the cube where it starts: not even the start keeps 3 mm.
+  btBoxShape block(btVector3(0.01f, 0.05f, 0.05f));
+  const ClearPrefix p = cube_prefix(block, at(0.022, 0, 0), 0.003, 1e-5);
+  EXPECT_EQ(p.travel_m, 0.0);
+  EXPECT_EQ(p.tests, 1);
+}
+
 }  // namespace
 }  // namespace graspbench::bullet_check
