@@ -732,9 +732,12 @@ class Sim {
   /// while the palm translates from where it is to `approach_end_m` along z_G, to the table,
   /// the obstacles and the object where they are now; `clear` when every collider clears them
   /// by `required_m` and by its contact breaking threshold (no point of its manifolds can form).
+  /// margin_m: the smallest collider's clearance less what it needs, max(required_m, its
+  /// breaking threshold) (clear: >= 0).
   struct SweepClearance {
     double clearance_m;
     bool clear;
+    double margin_m;
   };
   SweepClearance approach_clearance(double approach_end_m, double required_m, double search_m) const {
     const btVector3 travel_world = to_bt(T_world_base_.linear().col(2) * (approach_end_m - approach_position()));
@@ -745,17 +748,18 @@ class Sim {
       const int role = objects[i]->getUserIndex();
       if (role == kRoleStatic || role == kRoleObject) world.push_back({objects[i]->getCollisionShape(), objects[i]->getWorldTransform()});
     }
-    SweepClearance out{search_m, true};
+    SweepClearance out{search_m, true, search_m};
     for (int i = 0; i < objects.size(); ++i) {
       const btCollisionObject* col = objects[i];
       if (col->getUserIndex() != kRolePalm && col->getUserIndex() != kRoleFinger) continue;
-      if (col->getCollisionShape()->getShapeType() != BOX_SHAPE_PROXYTYPE) return {0.0, false};  // not measured: simulate
+      if (col->getCollisionShape()->getShapeType() != BOX_SHAPE_PROXYTYPE) return {0.0, false, -1.0};  // not measured: simulate
       const auto* box = static_cast<const btBoxShape*>(col->getCollisionShape());
       const double d = hull_clearance_m(
           swept_box_corners(box->getHalfExtentsWithMargin(), col->getWorldTransform(), travel_world), world, search_m);
       const double breaking_m = box->getContactBreakingThreshold(gContactBreakingThreshold);
       out.clearance_m = std::min(out.clearance_m, d);
       out.clear = out.clear && d >= std::max(required_m, breaking_m);
+      out.margin_m = std::min(out.margin_m, d - std::max(required_m, breaking_m));
     }
     return out;
   }
@@ -774,6 +778,27 @@ class Sim {
     gripper_->setJointPos(kPalmLink, btScalar(approach_m));
     for (int l = 0; l < gripper_->getNumLinks(); ++l) gripper_->setJointVel(l, 0);
     set_gantry(0.0, 0.0, approach_m, 0.0);
+    btAlignedObjectArray<btQuaternion> q_scratch;
+    btAlignedObjectArray<btVector3> v_scratch;
+    gripper_->forwardKinematics(q_scratch, v_scratch);
+    gripper_->updateCollisionObjectWorldTransforms(q_scratch, v_scratch);
+  }
+  /// Where the simulated approach has the palm after `steps` steps of its schedule (targets
+  /// i dt speed_mps, i = 1, 2, ...): the kinematic palm is on its path, at the last target; the
+  /// multibody's servo (velocity row v + gain (target - q) / dt) has its fixed point one step
+  /// ahead, at the next target (after a start-up lag that shrinks by 1 - gain a step).
+  double approach_position_after(int steps, double dt, double speed_mps) const {
+    return (rigid_ ? steps : steps + 1) * dt * speed_mps;
+  }
+  /// The palm where the simulated approach has it after `steps` steps at speed_mps along z_G
+  /// (approach_position_after), moving, its gantry targets those of that step; the fingers
+  /// carried along as they are. The state a clear prefix of the approach ends in.
+  void place_palm_moving(int steps, double dt, double speed_mps) {
+    const double q_m = approach_position_after(steps, dt, speed_mps);
+    if (rigid_) return rigid_->place_moving(q_m, speed_mps);
+    gripper_->setJointPos(kPalmLink, btScalar(q_m));
+    gripper_->setJointVel(kPalmLink, btScalar(speed_mps));
+    set_gantry(0.0, 0.0, steps * dt * speed_mps, speed_mps);  // as the approach loop sets them
     btAlignedObjectArray<btQuaternion> q_scratch;
     btAlignedObjectArray<btVector3> v_scratch;
     gripper_->forwardKinematics(q_scratch, v_scratch);
@@ -987,13 +1012,35 @@ std::string gripper_problem(const GripperModel& g) {
 /// by `approach_skip_clearance_m`, by any positive `approach_contact_tolerance_m`, and by how far
 /// the object could move at its present speed over the approach (`approach_s`). Records the
 /// measured clearance (capped at 0.1 m) as `approach_clearance_m`.
+double approach_required_clearance_m(const CheckConfig& config, const Sim& sim, double approach_s) {
+  return config.approach_skip_clearance_m + std::max(0.0, config.approach_contact_tolerance_m) +
+         sim.object_speed_bound_mps() * approach_s;
+}
+
 bool approach_sweep_is_clear(const CheckConfig& config, const Sim& sim, double approach_s, Diagnostics& diag) {
   if (!(config.approach_skip_clearance_m > 0)) return false;
-  const double required_m = config.approach_skip_clearance_m + std::max(0.0, config.approach_contact_tolerance_m) +
-                            sim.object_speed_bound_mps() * approach_s;
-  const auto sweep = sim.approach_clearance(config.pregrasp_offset_m, required_m, 0.1);
+  const auto sweep =
+      sim.approach_clearance(config.pregrasp_offset_m, approach_required_clearance_m(config, sim, approach_s), 0.1);
   diag.values["approach_clearance_m"] = sweep.clearance_m;
   return sweep.clear;
+}
+
+/// How many steps of the approach's schedule (palm targets i dt approach_speed_mps, moving) can be skipped: the most after which the palm, where the simulated
+/// approach has it, has swept a volume that clears everything as approach_sweep_is_clear asks,
+/// and is still moving (at most `moving_steps` - 1). Records the clearance tests it took.
+int approach_clear_prefix_steps(const CheckConfig& config, const Sim& sim, double approach_s, double dt,
+                                int moving_steps, Diagnostics& diag) {
+  const double step_m = dt * config.approach_speed_mps;
+  if (!(config.approach_skip_clearance_m > 0)) return 0;
+  const double required_m = approach_required_clearance_m(config, sim, approach_s);
+  const double start_m = sim.approach_position();
+  const auto prefix = clear_prefix(
+      [&](double travel_m) { return sim.approach_clearance(start_m + travel_m, required_m, 0.1).margin_m; },
+      config.pregrasp_offset_m - start_m, 0.5 * step_m);
+  diag.values["approach_prefix_tests"] = prefix.tests;
+  int k = std::min(moving_steps - 1, static_cast<int>(std::floor((start_m + prefix.travel_m) / step_m)) + 1);
+  while (k > 0 && sim.approach_position_after(k, dt, config.approach_speed_mps) > start_m + prefix.travel_m) --k;
+  return k;
 }
 
 CheckResult invalid(const std::string& message) {
@@ -1189,8 +1236,18 @@ CheckResult run_check(const CheckConfig& config, const CheckRequest& request, Rn
       // place: put it there at rest (docs/physics_check.md, "Speed work (session 4)").
       const bool skip = approach_sweep_is_clear(config, sim, n * dt, diag);
       diag.values["approach_skipped"] = skip ? 1.0 : 0.0;
-      if (skip) sim.place_palm_at_rest(config.pregrasp_offset_m);
-      for (int i = 1; i <= n && !skip; ++i) {
+      const double start_m = sim.approach_position();
+      // Else the clear prefix of the sweep, likewise: the palm is put where, and as, the
+      // simulated approach would have it there, and the rest is simulated as before.
+      const int skipped_steps = skip ? n : approach_clear_prefix_steps(config, sim, n * dt, dt, steps_for(travel_s), diag);
+      if (skip) {
+        sim.place_palm_at_rest(config.pregrasp_offset_m);
+      } else if (skipped_steps > 0) {
+        sim.place_palm_moving(skipped_steps, dt, config.approach_speed_mps);
+      }
+      diag.values["approach_steps_saved"] = skipped_steps;
+      diag.values["approach_skipped_m"] = sim.approach_position() - start_m;
+      for (int i = skipped_steps + 1; i <= n && !skip; ++i) {
         const double s = std::min(i * dt * config.approach_speed_mps, config.pregrasp_offset_m);
         const double v = s < config.pregrasp_offset_m ? config.approach_speed_mps : 0.0;
         sim.set_gantry(0.0, 0.0, s, v);

@@ -236,6 +236,28 @@ void RigidGripper::place_at_rest(double approach_m) {
   }
 }
 
+void RigidGripper::place_moving(double approach_m, double speed_mps) {
+  const btVector3 z_G = bt(Eigen::Vector3d(T_world_base_.linear().col(2)));
+  // Bullet moves the kinematic palm at the start of a step and integrates the phalanges after
+  // its hinge rows (v + erp x error / dt) are solved: their fixed point is one step ahead of the
+  // palm's pose (the start-up lag shrinks by 1 - erp a step).
+  const btScalar shift_m = btScalar(approach_m - approach_m_);
+  const btScalar lead_m = btScalar(speed_mps * spec_.time_step_s);
+  set_palm_path(lift_m_, approach_m);
+  for (auto& body : bodies_) {
+    btTransform T = body->getWorldTransform();
+    T.setOrigin(T.getOrigin() + z_G * (body->isKinematicObject() ? shift_m : shift_m + lead_m));
+    if (body->isKinematicObject()) body->getMotionState()->getWorldTransform(T);  // the path's pose
+    body->setWorldTransform(T);
+    body->setInterpolationWorldTransform(T);  // the next path step, not the jump, sets the palm's speed
+    body->getMotionState()->setWorldTransform(T);
+    const btVector3 v = body->isKinematicObject() ? z_G * btScalar(speed_mps)
+                                                  : body->getLinearVelocity() + z_G * btScalar(speed_mps);
+    body->setLinearVelocity(v);
+    body->setInterpolationLinearVelocity(v);
+  }
+}
+
 void RigidGripper::hold_open() { closing_ = false; }
 void RigidGripper::close() { closing_ = true; }
 

@@ -103,6 +103,11 @@ class RigidGripper {
   /// The palm at rest at approach_m along z_G (lift unchanged) and the phalanges carried there
   /// in their present pose, all at rest: the state a clear approach ends in, without simulating it.
   void place_at_rest(double approach_m);
+  /// The palm at approach_m on its path moving at speed_mps along z_G (the next
+  /// set_palm_path's step gives Bullet that speed), the phalanges carried along in their
+  /// present pose, moving with it, one step ahead as Bullet's integration has them: the state a
+  /// simulated approach has there, without simulating it.
+  void place_moving(double approach_m, double speed_mps);
   /// Updates the motor, stop and coupling rows from the current state; before every step.
   void before_step();
   void hold_open();

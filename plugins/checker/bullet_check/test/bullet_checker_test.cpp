@@ -5,11 +5,13 @@
 #include <graspbench/primitives.hpp>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -186,33 +188,150 @@ TEST(BulletCheckApproachSkip, ClearCentredGraspIsSkippedAndStillHolds) {
   EXPECT_GT(v.at("object_lift_m"), 0.13) << describe(r);
 }
 
-TEST(BulletCheckApproachSkip, PadPathWithinTheMarginIsSimulatedAsBefore) {
+/// The physics of a check: its diagnostics less the approach's bookkeeping (what was skipped,
+/// how many steps and contact points it took, the per-step means over all steps).
+std::map<std::string, double> physics_of(const CheckResult& r) {
+  auto v = r.diagnostics.values;
+  for (const char* k : {"approach_clearance_m", "approach_skipped_m", "approach_steps_saved", "approach_prefix_tests",
+                        "approach_steps", "approach_contact_points", "steps", "simulated_s", "contact_points_per_step",
+                        "manifolds_per_step", "hidden_points_per_step"}) {
+    v.erase(k);
+  }
+  return v;
+}
+
+void expect_same_physics(const CheckResult& a, const CheckResult& b, double tol_m) {
+  EXPECT_EQ(a.outcome, b.outcome) << describe(a) << "\n" << describe(b);
+  EXPECT_NEAR(a.slip_m, b.slip_m, tol_m);
+  const auto pa = physics_of(a), pb = physics_of(b);
+  ASSERT_EQ(pa.size(), pb.size()) << describe(a) << "\n" << describe(b);
+  for (const auto& [k, v] : pa) {
+    ASSERT_EQ(pb.count(k), 1u) << k;
+    // Counts of steps and points within one (a step of the approach's transient), lengths
+    // within tol_m.
+    EXPECT_NEAR(v, pb.at(k), std::max(1.0, 1e-3 * std::abs(v)) * (k.find("_m") == std::string::npos ? 1.0 : tol_m)) << k;
+  }
+}
+
+CheckConfig never_skip() {
+  CheckConfig c;
+  c.approach_skip_clearance_m = 0.0;
+  return c;
+}
+
+TEST(BulletCheckApproachSkip, PadPathWithinTheMarginIsSimulatedAfterItsClearPrefix) {
   // Grasp centre 14.5 mm off the box centre along the closing axis: the -y pad's inner face
   // (42.5 mm from the centre) passes 42.5 - 14.5 - 25 = 3 mm from the box side, 2 mm from its
-  // 1 mm margin: inside the 3 mm skip margin, so the approach is simulated, and exactly as with
-  // the skip disabled. The box still fits between the open pads, so it is held (2 x 0.8 x 40 N of
-  // friction against 1 N of weight plus a one-weight tug).
+  // 1 mm margin: inside the 3 mm skip margin, so the approach is simulated from where the pad
+  // comes within 3 mm of the box's top edge, as with the skip disabled. Its tips start
+  // 80 - 15 = 65 mm above the grasp centre, 40 mm above the box top, 39 mm above its margin, and
+  // stay 3 mm from the edge while sqrt(h^2 + (2 mm)^2) >= 3 mm: a clear prefix of
+  // 39 - sqrt(5) = 36.76 mm. The box still fits between the open pads, so it is held
+  // (2 x 0.8 x 40 N of friction against 1 N of weight plus a one-weight tug).
   const Grasp grasp = t::top_down_grasp({0, 0.0145, 0.025});
   const CheckResult r = check(box_scene(), grasp, t::parallel_jaw());
   ASSERT_EQ(r.status, Status::ok) << r.message;
-  EXPECT_EQ(r.diagnostics.values.at("approach_skipped"), 0.0) << describe(r);
-  EXPECT_NEAR(r.diagnostics.values.at("approach_clearance_m"), 0.002, 3e-4) << describe(r);
-  EXPECT_GT(r.diagnostics.values.at("approach_steps"), 0.0) << describe(r);
+  const auto& v = r.diagnostics.values;
+  EXPECT_EQ(v.at("approach_skipped"), 0.0) << describe(r);
+  EXPECT_NEAR(v.at("approach_clearance_m"), 0.002, 3e-4) << describe(r);
+  const double step_m = CheckConfig{}.time_step_s * CheckConfig{}.approach_speed_mps;
+  const double s_star = 0.039 - std::sqrt(5.0) * 1e-3;
+  EXPECT_LE(v.at("approach_skipped_m"), s_star + 1e-5) << describe(r);
+  EXPECT_GE(v.at("approach_skipped_m"), s_star - 1.5 * step_m) << describe(r);
+  EXPECT_GT(v.at("approach_steps"), 0.0) << describe(r);
+  EXPECT_EQ(v.at("approach_steps") + v.at("approach_steps_saved"),
+            std::ceil(0.08 / step_m - 1e-9) + std::ceil(0.05 / CheckConfig{}.time_step_s - 1e-9));
   EXPECT_EQ(r.outcome, CheckOutcome::success) << describe(r);
 
-  CheckConfig never;
-  never.approach_skip_clearance_m = 0.0;
-  const CheckResult s = check(box_scene(), grasp, t::parallel_jaw(), never);
+  const CheckResult s = check(box_scene(), grasp, t::parallel_jaw(), never_skip());
   ASSERT_EQ(s.status, Status::ok) << s.message;
   EXPECT_EQ(s.diagnostics.values.at("approach_skipped"), 0.0);
+  EXPECT_EQ(s.diagnostics.values.at("approach_steps_saved"), 0.0);
   EXPECT_EQ(s.diagnostics.values.count("approach_clearance_m"), 0u);
-  EXPECT_EQ(r.outcome, s.outcome);
-  EXPECT_EQ(std::memcmp(&r.slip_m, &s.slip_m, sizeof(double)), 0) << r.slip_m << " vs " << s.slip_m;
-  auto physics = [](Diagnostics d) {
-    d.values.erase("approach_clearance_m");
-    return d.values;
+  expect_same_physics(r, s, 1e-5);
+}
+
+TEST(BulletCheckApproachSkip, ClearPrefixPutsTheGripperWhereTheSimulationHasIt) {
+  // After the skipped prefix, each simulated approach step has every gripper link where the
+  // fully simulated approach has it at that step: the multibody (its palm servo's start-up lag,
+  // 0.7^k of a step, gone) and the rigid hand (kinematic palm on its path, phalanges integrated
+  // one step ahead of it).
+  const Grasp grasp = t::top_down_grasp({0, 0.0145, 0.025});
+  for (const GripperModel& gripper : {t::parallel_jaw(), t::underactuated()}) {
+    std::vector<std::vector<Eigen::Vector3d>> links_m[2];  // per approach frame, per link
+    int saved = 0;
+    for (int run = 0; run < 2; ++run) {
+      const auto file = std::filesystem::temp_directory_path() / ("bullet_check_prefix_" + std::to_string(run) + ".jsonl");
+      const Scene scene = box_scene();
+      CheckRequest request;
+      request.scene = &scene;
+      request.grasp = &grasp;
+      request.gripper = &gripper;
+      request.trace_file = file;
+      CheckConfig c = run == 0 ? CheckConfig{} : never_skip();
+      c.trace_stride = 1;
+      Rng rng(1);
+      const CheckResult r = run_check(c, request, rng);
+      ASSERT_EQ(r.status, Status::ok) << r.message;
+      if (run == 0) saved = static_cast<int>(r.diagnostics.values.at("approach_steps_saved"));
+      std::ifstream in(file);
+      std::string line;
+      std::getline(in, line);  // header
+      while (std::getline(in, line)) {
+        const auto frame = nlohmann::json::parse(line);
+        if (frame.at("phase") != "approach") continue;
+        links_m[run].emplace_back();
+        for (const auto& l : frame.at("links")) {
+          const auto& p = l.at("position_m");
+          links_m[run].back().emplace_back(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>());
+        }
+      }
+    }
+    EXPECT_GT(saved, 10) << gripper.name;
+    ASSERT_GT(links_m[0].size(), 0u);
+    // The full run's step saved + 1 + i is the skipping run's first simulated step + i.
+    for (std::size_t i = 0; i < links_m[0].size() && saved + i < links_m[1].size(); ++i) {
+      for (std::size_t l = 0; l < links_m[0][i].size(); ++l) {
+        EXPECT_LT((links_m[0][i][l] - links_m[1][saved + i][l]).norm(), 5e-6)
+            << gripper.name << " approach step " << saved + 1 + i << " link " << l;
+      }
+    }
+  }
+}
+
+TEST(BulletCheckApproachSkip, ApproachCollisionsStayAtTheSameTravel) {
+  // Pads through the table (tips 15 mm ahead of the grasp centre, on the table top), and the
+  // palm through a slab over the box: the prefix is skipped, and the contact comes at the
+  // travel where the fully simulated approach meets it, within one step.
+  Scene slab_scene = box_scene();
+  Obstacle slab;
+  slab.name = "slab";
+  slab.box_size_m = Eigen::Vector3d(0.02, 0.02, 0.01);
+  slab.T_world_obstacle = at({0, 0, 0.125});
+  slab_scene.obstacles.push_back(slab);
+  const double step_m = CheckConfig{}.time_step_s * CheckConfig{}.approach_speed_mps;
+  struct Case {
+    Scene scene;
+    Grasp grasp;
   };
-  EXPECT_EQ(physics(r.diagnostics), physics(s.diagnostics));
+  const std::vector<Case> cases = {{box_scene(), t::top_down_grasp({0.15, 0, 0.0})},
+                                   {slab_scene, t::top_down_grasp({0, 0, 0.025})}};
+  for (const GripperModel& gripper : {t::parallel_jaw(), t::underactuated()}) {
+    for (const auto& c : cases) {
+      const CheckResult r = check(c.scene, c.grasp, gripper);
+      const CheckResult s = check(c.scene, c.grasp, gripper, never_skip());
+      ASSERT_EQ(r.status, Status::ok) << r.message;
+      EXPECT_EQ(s.outcome, CheckOutcome::approach_collision) << gripper.name << " " << describe(s);
+      EXPECT_EQ(r.outcome, s.outcome) << gripper.name << " " << describe(r);
+      EXPECT_GT(r.diagnostics.values.at("approach_steps_saved"), 0.0) << gripper.name << " " << describe(r);
+      EXPECT_NEAR(r.diagnostics.values.at("approach_collision_at_m"), s.diagnostics.values.at("approach_collision_at_m"),
+                  step_m * 1.001)
+          << gripper.name;
+      EXPECT_EQ(r.diagnostics.values.at("approach_collision_palm"), s.diagnostics.values.at("approach_collision_palm"));
+      EXPECT_EQ(r.diagnostics.values.at("approach_collision_object"),
+                s.diagnostics.values.at("approach_collision_object"));
+    }
+  }
 }
 
 TEST(BulletCheckApproachSkip, ObstacleInTheMiddleOfThePathStillCollides) {
