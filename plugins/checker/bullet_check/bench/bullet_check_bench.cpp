@@ -13,6 +13,8 @@
 //   pieces            convex pieces of the object after merging;
 //   approach_skipped  1 when the approach was not simulated (its swept volume clears everything);
 //   clearance_mm      the swept volume's measured clearance (approach_clearance_m) [mm];
+//   skipped_mm, saved the approach travel not simulated (approach_skipped_m) [mm] and the steps
+//                     it saved (approach_steps_saved): the whole approach, or its clear prefix;
 //   label             the outcome, or "UNEXPECTED ..." when it differs from the expected one.
 // Run: build/bench/bullet_check_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Instruction counts (stable on a noisy machine):
@@ -55,6 +57,7 @@ void run(benchmark::State& state, const Scene& scene, const Grasp& grasp, const 
   std::map<std::string, double> phase_s;
   std::string outcome;
   double steps = 0, points = 0, manifolds = 0, pieces = 0, hidden = 0, skipped = 0, clearance = 0;
+  double skipped_m = 0, saved = 0;
   std::map<std::string, double> phase_steps, phase_points;  // of the last check
   for (auto _ : state) {
     Rng rng(1);
@@ -69,6 +72,8 @@ void run(benchmark::State& state, const Scene& scene, const Grasp& grasp, const 
     hidden = v.count("hidden_points_per_step") ? v.at("hidden_points_per_step") : 0;
     skipped = v.count("approach_skipped") ? v.at("approach_skipped") : 0;
     clearance = v.count("approach_clearance_m") ? v.at("approach_clearance_m") : 0;
+    skipped_m = v.count("approach_skipped_m") ? v.at("approach_skipped_m") : 0;
+    saved = v.count("approach_steps_saved") ? v.at("approach_steps_saved") : 0;
     for (const char* phase : {"settle", "approach", "close", "lift", "shake", "hold"}) {
       const std::string p(phase);
       phase_steps[p] = v.count(p + "_steps") ? v.at(p + "_steps") : 0;
@@ -90,6 +95,8 @@ void run(benchmark::State& state, const Scene& scene, const Grasp& grasp, const 
   state.counters["pieces"] = pieces;
   state.counters["approach_skipped"] = skipped;
   state.counters["clearance_mm"] = 1e3 * clearance;
+  state.counters["skipped_mm"] = 1e3 * skipped_m;
+  state.counters["saved"] = saved;
   state.SetLabel(outcome == expected ? outcome : "UNEXPECTED " + outcome + " (wanted " + expected + ")");
 }
 

@@ -1038,6 +1038,7 @@ int approach_clear_prefix_steps(const CheckConfig& config, const Sim& sim, doubl
       [&](double travel_m) { return sim.approach_clearance(start_m + travel_m, required_m, 0.1).margin_m; },
       config.pregrasp_offset_m - start_m, 0.5 * step_m);
   diag.values["approach_prefix_tests"] = prefix.tests;
+  diag.values["approach_required_clearance_m"] = required_m;
   int k = std::min(moving_steps - 1, static_cast<int>(std::floor((start_m + prefix.travel_m) / step_m)) + 1);
   while (k > 0 && sim.approach_position_after(k, dt, config.approach_speed_mps) > start_m + prefix.travel_m) --k;
   return k;

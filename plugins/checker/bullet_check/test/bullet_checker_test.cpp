@@ -192,7 +192,7 @@ TEST(BulletCheckApproachSkip, ClearCentredGraspIsSkippedAndStillHolds) {
 /// how many steps and contact points it took, the per-step means over all steps).
 std::map<std::string, double> physics_of(const CheckResult& r) {
   auto v = r.diagnostics.values;
-  for (const char* k : {"approach_clearance_m", "approach_skipped_m", "approach_steps_saved", "approach_prefix_tests",
+  for (const char* k : {"approach_clearance_m", "approach_required_clearance_m", "approach_skipped_m", "approach_steps_saved", "approach_prefix_tests",
                         "approach_steps", "approach_contact_points", "steps", "simulated_s", "contact_points_per_step",
                         "manifolds_per_step", "hidden_points_per_step"}) {
     v.erase(k);
