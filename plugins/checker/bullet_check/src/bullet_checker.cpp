@@ -1036,7 +1036,7 @@ int approach_clear_prefix_steps(const CheckConfig& config, const Sim& sim, doubl
   const double start_m = sim.approach_position();
   const auto prefix = clear_prefix(
       [&](double travel_m) { return sim.approach_clearance(start_m + travel_m, required_m, 0.1).margin_m; },
-      config.pregrasp_offset_m - start_m, 0.5 * step_m);
+      config.pregrasp_offset_m - start_m, step_m);  // whole steps are skipped
   diag.values["approach_prefix_tests"] = prefix.tests;
   diag.values["approach_required_clearance_m"] = required_m;
   int k = std::min(moving_steps - 1, static_cast<int>(std::floor((start_m + prefix.travel_m) / step_m)) + 1);
