@@ -189,12 +189,12 @@ TEST(BulletCheckApproachSkip, ClearCentredGraspIsSkippedAndStillHolds) {
 }
 
 /// The physics of a check: its diagnostics less the approach's bookkeeping (what was skipped,
-/// how many steps and contact points it took, the per-step means over all steps).
+/// how many steps, contact points and table tests it took, the per-step means over all steps).
 std::map<std::string, double> physics_of(const CheckResult& r) {
   auto v = r.diagnostics.values;
   for (const char* k : {"approach_clearance_m", "approach_required_clearance_m", "approach_skipped_m", "approach_steps_saved", "approach_prefix_tests",
                         "approach_steps", "approach_contact_points", "steps", "simulated_s", "contact_points_per_step",
-                        "manifolds_per_step", "hidden_points_per_step"}) {
+                        "manifolds_per_step", "hidden_points_per_step", "table_half_space_tests", "table_box_tests"}) {
     v.erase(k);
   }
   return v;
@@ -248,7 +248,9 @@ TEST(BulletCheckApproachSkip, PadPathWithinTheMarginIsSimulatedAfterItsClearPref
   EXPECT_EQ(s.diagnostics.values.at("approach_skipped"), 0.0);
   EXPECT_EQ(s.diagnostics.values.at("approach_steps_saved"), 0.0);
   EXPECT_EQ(s.diagnostics.values.count("approach_clearance_m"), 0u);
-  expect_same_physics(r, s, 1e-5);
+  // The object creeps by micrometres at rest, for fewer steps here, and a grasp grows such
+  // differences: lengths within 1 mm, a tenth of the 1 cm slip and push thresholds.
+  expect_same_physics(r, s, 1e-3);
 }
 
 TEST(BulletCheckApproachSkip, ClearPrefixPutsTheGripperWhereTheSimulationHasIt) {
