@@ -682,19 +682,7 @@ class Sim {
   /// the gantry's path, hinged rigid phalanges, fewer iterations (its contact rows start from
   /// the last step's impulses).
   void add_rigid_gripper(const GripperModel& g, const Eigen::Isometry3d& T_world_base) {
-    RigidGripperSpec spec;
-    spec.time_step_s = config_.time_step_s;
-    spec.margin_m = config_.collision_margin_m;
-    spec.finger_link_mass_kg = config_.finger_link_mass_kg;
-    spec.finger_armature_kgm2 = config_.finger_armature_kgm2;
-    spec.close_speed_radps = config_.underactuated_close_speed_radps;
-    spec.distal_speed_ratio = config_.distal_speed_ratio;
-    spec.distal_torque_ratio = config_.distal_torque_ratio;
-    spec.proximal_max_angle_rad = config_.proximal_max_angle_rad;
-    spec.distal_max_angle_rad = config_.distal_max_angle_rad;
-    spec.couple_fingers = config_.couple_fingers;
-    spec.coupling_max_impulse_nms = config_.gantry_max_force_n * config_.time_step_s;
-    spec.joint_warm_start_factor = config_.rigid_joint_warm_start;
+    RigidGripperSpec spec = rigid_gripper_spec(config_);
     spec.group = kGroupGripper;
     spec.mask = kGroupStatic | kGroupObject;
     auto dress = [this](btCollisionObject& part, btPolyhedralConvexShape& shape, bool finger) {
@@ -1070,6 +1058,23 @@ std::vector<ColliderBox> gripper_collision_boxes(const CheckConfig& config, cons
   std::vector<ColliderBox> boxes;
   for (int l = kPalmLink; l < sim.link_count(); ++l) boxes.push_back(sim.collider_box(l));
   return boxes;
+}
+
+RigidGripperSpec rigid_gripper_spec(const CheckConfig& c) {
+  RigidGripperSpec spec;
+  spec.time_step_s = c.time_step_s;
+  spec.margin_m = c.collision_margin_m;
+  spec.finger_link_mass_kg = c.finger_link_mass_kg;
+  spec.finger_armature_kgm2 = c.finger_armature_kgm2;
+  spec.close_speed_radps = c.underactuated_close_speed_radps;
+  spec.distal_speed_ratio = c.distal_speed_ratio;
+  spec.distal_torque_ratio = c.distal_torque_ratio;
+  spec.proximal_max_angle_rad = c.proximal_max_angle_rad;
+  spec.distal_max_angle_rad = c.distal_max_angle_rad;
+  spec.couple_fingers = c.couple_fingers;
+  spec.coupling_max_impulse_nms = c.gantry_max_force_n * c.time_step_s;
+  spec.joint_warm_start_factor = c.rigid_joint_warm_start;
+  return spec;
 }
 
 CheckResult run_check(const CheckConfig& config, const CheckRequest& request, Rng& rng) {

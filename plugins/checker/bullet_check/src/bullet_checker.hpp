@@ -6,6 +6,7 @@
 /// no_contact.
 
 #include "convex_decomposition.hpp"
+#include "rigid_gripper.hpp"
 
 #include <graspbench/grasp_checker.hpp>
 #include <graspbench/params.hpp>
@@ -113,6 +114,10 @@ struct CheckConfig {
   DecompositionConfig decomposition;
   int trace_stride = 4;  ///< write every n-th step to the trace file [-]
 };
+
+/// The rigid-body hand's settings from the check's configuration; the collision filter
+/// (group, mask) is left to the caller.
+RigidGripperSpec rigid_gripper_spec(const CheckConfig& config);
 
 /// The declared parameters (names, defaults, units, ranges) of the plugin.
 std::vector<ParamSpec> param_specs();

@@ -33,6 +33,18 @@ Scene box_scene(double mass_kg = 0.1, double friction = 0.8) {
                         at({0, 0, 0.025}));
 }
 
+/// box_scene with a 2 x 2 x 1 cm slab centred 12.5 cm above the table, over the box: in a
+/// top-down approach to the box the palm passes through it.
+Scene box_scene_with_slab() {
+  Scene scene = box_scene();
+  Obstacle slab;
+  slab.name = "slab";
+  slab.box_size_m = Eigen::Vector3d(0.02, 0.02, 0.01);
+  slab.T_world_obstacle = at({0, 0, 0.125});
+  scene.obstacles.push_back(slab);
+  return scene;
+}
+
 CheckResult check(const Scene& scene, const Grasp& grasp, const GripperModel& gripper,
                   const CheckConfig& config = CheckConfig{}, std::uint64_t seed = 1) {
   CheckRequest request;
@@ -305,12 +317,7 @@ TEST(BulletCheckApproachSkip, ApproachCollisionsStayAtTheSameTravel) {
   // Pads through the table (tips 15 mm ahead of the grasp centre, on the table top), and the
   // palm through a slab over the box: the prefix is skipped, and the contact comes at the
   // travel where the fully simulated approach meets it, within one step.
-  Scene slab_scene = box_scene();
-  Obstacle slab;
-  slab.name = "slab";
-  slab.box_size_m = Eigen::Vector3d(0.02, 0.02, 0.01);
-  slab.T_world_obstacle = at({0, 0, 0.125});
-  slab_scene.obstacles.push_back(slab);
+  const Scene slab_scene = box_scene_with_slab();
   const double step_m = CheckConfig{}.time_step_s * CheckConfig{}.approach_speed_mps;
   struct Case {
     Scene scene;
@@ -340,12 +347,7 @@ TEST(BulletCheckApproachSkip, ObstacleInTheMiddleOfThePathStillCollides) {
   // A 1 cm slab at z in [12, 13] cm over the box, inside the palm's footprint and between the
   // pads' paths: 10 mm below the palm (face at 14 cm) at the pre-grasp pose and 10 mm above it
   // (top at 11 cm) at the grasp, so both ends are clear; the palm passes through it on the way.
-  Scene scene = box_scene();
-  Obstacle slab;
-  slab.name = "slab";
-  slab.box_size_m = Eigen::Vector3d(0.02, 0.02, 0.01);
-  slab.T_world_obstacle = at({0, 0, 0.125});
-  scene.obstacles.push_back(slab);
+  const Scene scene = box_scene_with_slab();
   const CheckResult r = check(scene, t::top_down_grasp({0, 0, 0.025}), t::parallel_jaw());
   ASSERT_EQ(r.status, Status::ok) << r.message;
   EXPECT_EQ(r.diagnostics.values.at("approach_skipped"), 0.0) << describe(r);

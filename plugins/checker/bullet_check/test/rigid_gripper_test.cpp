@@ -36,17 +36,9 @@ struct TipBarRig {
     world.getSolverInfo().m_numIterations = CheckConfig{}.rigid_solver_iterations;
     world.getSolverInfo().m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
     const CheckConfig c;
-    RigidGripperSpec spec;
-    spec.time_step_s = c.time_step_s;
-    spec.margin_m = c.collision_margin_m;
-    spec.finger_link_mass_kg = c.finger_link_mass_kg;
-    spec.finger_armature_kgm2 = c.finger_armature_kgm2;
-    spec.close_speed_radps = c.underactuated_close_speed_radps;
-    spec.proximal_max_angle_rad = c.proximal_max_angle_rad;
+    RigidGripperSpec spec = rigid_gripper_spec(c);
     spec.distal_max_angle_rad = 0.0;  // distal locked straight: one link of length Lp + Ld
     spec.couple_fingers = couple;
-    spec.coupling_max_impulse_nms = c.gantry_max_force_n * c.time_step_s;
-    spec.joint_warm_start_factor = c.rigid_joint_warm_start;
     spec.group = 4;
     spec.mask = 1;
     auto dress = [](btCollisionObject& part, btPolyhedralConvexShape& shape, bool) {
