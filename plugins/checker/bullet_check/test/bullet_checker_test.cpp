@@ -45,15 +45,7 @@ Scene box_scene_with_slab() {
   return scene;
 }
 
-CheckResult check(const Scene& scene, const Grasp& grasp, const GripperModel& gripper,
-                  const CheckConfig& config = CheckConfig{}, std::uint64_t seed = 1) {
-  CheckRequest request;
-  request.scene = &scene;
-  request.grasp = &grasp;
-  request.gripper = &gripper;
-  Rng rng(seed);
-  return run_check(config, request, rng);
-}
+using testing::check;
 
 std::string describe(const CheckResult& r) {
   std::string s = std::string(to_string(r.status)) + " " + to_string(r.outcome) + " slip " + std::to_string(r.slip_m) +
@@ -475,13 +467,7 @@ TEST(BulletCheck, TraceFileHasHeaderAndOneLinePerStride) {
   const Scene scene = box_scene();
   const Grasp grasp = t::top_down_grasp({0.10, 0, 0.025});  // no_contact: short run
   const GripperModel gripper = t::parallel_jaw();
-  CheckRequest request;
-  request.scene = &scene;
-  request.grasp = &grasp;
-  request.gripper = &gripper;
-  request.trace_file = file;
-  Rng rng(1);
-  const CheckResult r = run_check(CheckConfig{}, request, rng);
+  const CheckResult r = check(scene, grasp, gripper, CheckConfig{}, 1, file);
   ASSERT_EQ(r.status, Status::ok) << r.message;
   std::ifstream in(file);
   std::string header, line;

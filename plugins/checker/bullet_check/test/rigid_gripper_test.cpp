@@ -149,13 +149,7 @@ std::vector<std::vector<double>> traced_finger_angles(const Scene& scene, const 
   const auto file = std::filesystem::temp_directory_path() / ("rigid_gripper_limits_" + g.name + ".jsonl");
   CheckConfig config;
   config.trace_stride = 1;
-  CheckRequest request;
-  request.scene = &scene;
-  request.grasp = &grasp;
-  request.gripper = &g;
-  request.trace_file = file;
-  Rng rng(1);
-  *result = run_check(config, request, rng);
+  *result = t::check(scene, grasp, g, config, 1, file);
   std::ifstream in(file);
   std::string line;
   std::getline(in, line);  // header

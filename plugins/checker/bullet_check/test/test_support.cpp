@@ -1,5 +1,7 @@
 #include "test_support.hpp"
 
+#include <graspbench/rng.hpp>
+
 #include <cmath>
 
 namespace graspbench::bullet_check::testing {
@@ -104,6 +106,17 @@ Grasp side_grasp(const Eigen::Vector3d& centre_world) {
   g.T_world_grasp.linear() = R;
   g.T_world_grasp.translation() = centre_world;
   return g;
+}
+
+CheckResult check(const Scene& scene, const Grasp& grasp, const GripperModel& gripper, const CheckConfig& config,
+                  std::uint64_t seed, const std::filesystem::path& trace_file) {
+  CheckRequest request;
+  request.scene = &scene;
+  request.grasp = &grasp;
+  request.gripper = &gripper;
+  request.trace_file = trace_file;
+  Rng rng(seed);
+  return run_check(config, request, rng);
 }
 
 }  // namespace graspbench::bullet_check::testing

@@ -1,7 +1,12 @@
 #pragma once
 // Scenes, objects and grippers built in code for the bullet_check tests and benchmark. Boxes,
 // cylinders and object models come from <graspbench/primitives.hpp>; only the cup is built here.
+#include "bullet_checker.hpp"
+
 #include <graspbench/types.hpp>
+
+#include <cstdint>
+#include <filesystem>
 
 namespace graspbench::bullet_check::testing {
 
@@ -20,5 +25,11 @@ GripperModel underactuated();
 Grasp top_down_grasp(const Eigen::Vector3d& centre_world);
 /// Grasp frame for a horizontal grasp approaching along world +x, closing along world y.
 Grasp side_grasp(const Eigen::Vector3d& centre_world);
+
+/// One check of `grasp` on the scene's first object with an Rng of `seed`; its trace goes to
+/// `trace_file` when that is not empty.
+CheckResult check(const Scene& scene, const Grasp& grasp, const GripperModel& gripper,
+                  const CheckConfig& config = CheckConfig{}, std::uint64_t seed = 1,
+                  const std::filesystem::path& trace_file = {});
 
 }  // namespace graspbench::bullet_check::testing
