@@ -55,48 +55,35 @@ void run(benchmark::State& state, const Scene& scene, const Grasp& grasp, const 
     (void)run_check(config, request, rng);
   }
   std::map<std::string, double> phase_s;
-  std::string outcome;
-  double steps = 0, points = 0, manifolds = 0, pieces = 0, hidden = 0, skipped = 0, clearance = 0;
-  double skipped_m = 0, saved = 0;
-  std::map<std::string, double> phase_steps, phase_points;  // of the last check
+  CheckResult last;  // the counters below describe the last check (every check is the same run)
   for (auto _ : state) {
     Rng rng(1);
-    const CheckResult r = run_check(config, request, rng);
-    outcome = r.status == Status::ok ? std::string(to_string(r.outcome)) : "error: " + r.message;
+    CheckResult r = run_check(config, request, rng);
     for (const auto& [name, s] : r.diagnostics.step_times_s) phase_s[name] += s;
-    const auto& v = r.diagnostics.values;
-    steps = v.count("steps") ? v.at("steps") : 0;
-    points = v.count("contact_points_per_step") ? v.at("contact_points_per_step") : 0;
-    manifolds = v.count("manifolds_per_step") ? v.at("manifolds_per_step") : 0;
-    pieces = v.count("convex_pieces") ? v.at("convex_pieces") : 0;
-    hidden = v.count("hidden_points_per_step") ? v.at("hidden_points_per_step") : 0;
-    skipped = v.count("approach_skipped") ? v.at("approach_skipped") : 0;
-    clearance = v.count("approach_clearance_m") ? v.at("approach_clearance_m") : 0;
-    skipped_m = v.count("approach_skipped_m") ? v.at("approach_skipped_m") : 0;
-    saved = v.count("approach_steps_saved") ? v.at("approach_steps_saved") : 0;
-    for (const char* phase : {"settle", "approach", "close", "lift", "shake", "hold"}) {
-      const std::string p(phase);
-      phase_steps[p] = v.count(p + "_steps") ? v.at(p + "_steps") : 0;
-      phase_points[p] = v.count(p + "_contact_points") ? v.at(p + "_contact_points") : 0;
-    }
     benchmark::DoNotOptimize(r.slip_m);
+    last = std::move(r);
   }
+  const std::string outcome =
+      last.status == Status::ok ? std::string(to_string(last.outcome)) : "error: " + last.message;
+  const auto& v = last.diagnostics.values;
+  auto value = [&v](const std::string& name) { return v.count(name) ? v.at(name) : 0.0; };
   for (const auto& [name, s] : phase_s) state.counters[name + "_ms"] = 1e3 * s / state.iterations();
   // CPU time per iteration is only known to the reporter; kIsIterationInvariantRate divides by it.
   state.counters["checks_per_s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["steps"] = steps;
-  for (const auto& [phase, n] : phase_steps) {
+  state.counters["steps"] = value("steps");
+  for (const std::string phase : {"settle", "approach", "close", "lift", "shake", "hold"}) {
+    const double n = value(phase + "_steps");
     state.counters["n_" + phase] = n;
-    state.counters["pts_" + phase] = n > 0 ? phase_points[phase] / n : 0.0;
+    state.counters["pts_" + phase] = n > 0 ? value(phase + "_contact_points") / n : 0.0;
   }
-  state.counters["points"] = points;
-  state.counters["hidden"] = hidden;
-  state.counters["manifolds"] = manifolds;
-  state.counters["pieces"] = pieces;
-  state.counters["approach_skipped"] = skipped;
-  state.counters["clearance_mm"] = 1e3 * clearance;
-  state.counters["skipped_mm"] = 1e3 * skipped_m;
-  state.counters["saved"] = saved;
+  state.counters["points"] = value("contact_points_per_step");
+  state.counters["hidden"] = value("hidden_points_per_step");
+  state.counters["manifolds"] = value("manifolds_per_step");
+  state.counters["pieces"] = value("convex_pieces");
+  state.counters["approach_skipped"] = value("approach_skipped");
+  state.counters["clearance_mm"] = 1e3 * value("approach_clearance_m");
+  state.counters["skipped_mm"] = 1e3 * value("approach_skipped_m");
+  state.counters["saved"] = value("approach_steps_saved");
   state.SetLabel(outcome == expected ? outcome : "UNEXPECTED " + outcome + " (wanted " + expected + ")");
 }
 
