@@ -9,7 +9,8 @@ add_library(bullet_check_core STATIC
   src/bullet_checker.cpp
   src/rigid_gripper.cpp
   src/swept_clearance.cpp
-  src/table_contact.cpp)
+  src/table_contact.cpp
+  src/separated_pairs.cpp)
 target_include_directories(bullet_check_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(bullet_check_core PUBLIC graspbench PkgConfig::BULLET)
 target_compile_options(bullet_check_core PRIVATE ${GRASPBENCH_WARNINGS})
@@ -23,7 +24,7 @@ graspbench_add_plugin(bullet_check SOURCES src/plugin.cpp LIBRARIES bullet_check
 graspbench_add_gtest(bullet_check_test
   SOURCES test/test_support.cpp test/convex_decomposition_test.cpp test/bullet_checker_test.cpp
           test/gripper_envelope_test.cpp test/swept_clearance_test.cpp test/rigid_gripper_test.cpp
-          test/table_contact_test.cpp
+          test/table_contact_test.cpp test/separated_pairs_test.cpp
   LIBRARIES bullet_check_core)
 
 graspbench_add_benchmark(bullet_check_bench

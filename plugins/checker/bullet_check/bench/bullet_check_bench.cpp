@@ -84,6 +84,9 @@ void run(benchmark::State& state, const Scene& scene, const Grasp& grasp, const 
   state.counters["clearance_mm"] = 1e3 * value("approach_clearance_m");
   state.counters["skipped_mm"] = 1e3 * value("approach_skipped_m");
   state.counters["saved"] = value("approach_steps_saved");
+  state.counters["pairs_skipped"] = value("separated_pairs_skipped");
+  state.counters["pairs_held"] = value("separated_pairs_held");
+  state.counters["pairs_unproved"] = value("separated_pairs_unproved");
   state.SetLabel(outcome == expected ? outcome : "UNEXPECTED " + outcome + " (wanted " + expected + ")");
 }
 

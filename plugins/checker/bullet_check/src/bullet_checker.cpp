@@ -1,6 +1,7 @@
 #include "bullet_checker.hpp"
 #include "rigid_gripper.hpp"
 #include "swept_clearance.hpp"
+#include "separated_pairs.hpp"
 #include "table_contact.hpp"
 
 #include <graspbench/rng.hpp>
@@ -52,6 +53,9 @@ void describe(ParamVisitor& v, CheckConfig& c) {
          "Contact normals within this angle of a patch's first point belong to that patch.");
   v.real("collision_margin_m", c.collision_margin_m, "m", 0.0, 0.01,
          "Margin of every convex shape; Bullet's 0.04 m hull default would float objects.");
+  v.boolean("skip_separated_pairs", c.skip_separated_pairs,
+            "Box-hull pairs a separating axis proves farther apart than GJK reaches skip GJK (the "
+            "same contacts bit for bit, fewer collision tests); off: Bullet tests every pair.");
   v.choice("underactuated_model", c.underactuated_model,
            {{"multibody", UnderactuatedModel::multibody}, {"rigid_bodies", UnderactuatedModel::rigid_bodies}},
            "Under-actuated hands: one Featherstone multibody, or a kinematic palm with hinged rigid "
@@ -430,7 +434,16 @@ class Sim {
   explicit Sim(const CheckConfig& config) : config_(config) {
     collision_config_ = std::make_unique<btDefaultCollisionConfiguration>();
     dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_config_.get());
-    table_contact_ = std::make_unique<TableContact>(*dispatcher_, *collision_config_, kTableEdgeGuard_m);
+    btCollisionAlgorithmCreateFunc* box_hull =
+        collision_config_->getCollisionAlgorithmCreateFunc(BOX_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE);
+    btCollisionAlgorithmCreateFunc* hull_box =
+        collision_config_->getCollisionAlgorithmCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE);
+    if (config.skip_separated_pairs) {
+      separated_pairs_ = std::make_unique<SeparatedPairs>(*dispatcher_, *collision_config_);
+      box_hull = separated_pairs_->box_hull();
+      hull_box = separated_pairs_->hull_box();
+    }
+    table_contact_ = std::make_unique<TableContact>(*dispatcher_, box_hull, hull_box, kTableEdgeGuard_m);
     broadphase_ = std::make_unique<btDbvtBroadphase>();
     solver_ = std::make_unique<btMultiBodyConstraintSolver>();
     world_ = std::make_unique<GraspWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), collision_config_.get());
@@ -484,6 +497,9 @@ class Sim {
                        table.friction));
   }
   const TableContactCounts& table_contact_counts() const { return table_contact_->counts(); }
+  SeparatedPairCounts separated_pair_counts() const {
+    return separated_pairs_ ? separated_pairs_->counts() : SeparatedPairCounts{};
+  }
 
   void add_static_mesh(const Mesh& mesh, const Eigen::Isometry3d& T_world_mesh, double friction) {
     auto tri = std::make_unique<btTriangleMesh>();
@@ -953,7 +969,8 @@ class Sim {
   const CheckConfig& config_;
   std::unique_ptr<btDefaultCollisionConfiguration> collision_config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
-  std::unique_ptr<TableContact> table_contact_;  // outlives the world: its pairs' algorithms use it
+  std::unique_ptr<SeparatedPairs> separated_pairs_;  // outlives the world: its pairs' algorithms use it
+  std::unique_ptr<TableContact> table_contact_;      // likewise
   std::unique_ptr<btDbvtBroadphase> broadphase_;
   std::unique_ptr<btMultiBodyConstraintSolver> solver_;
   std::unique_ptr<GraspWorld> world_;
@@ -1216,6 +1233,9 @@ CheckResult run_check(const CheckConfig& config, const CheckRequest& request, Rn
       diag.values["simulated_s"] = step_index * dt;
       diag.values["table_half_space_tests"] = static_cast<double>(sim.table_contact_counts().half_space);
       diag.values["table_box_tests"] = static_cast<double>(sim.table_contact_counts().bullet);
+      diag.values["separated_pairs_skipped"] = static_cast<double>(sim.separated_pair_counts().skipped);
+      diag.values["separated_pairs_held"] = static_cast<double>(sim.separated_pair_counts().held);
+      diag.values["separated_pairs_unproved"] = static_cast<double>(sim.separated_pair_counts().unproved);
       return result;
     };
 

@@ -39,6 +39,9 @@ struct CheckConfig {
   /// Object pieces with at most this many hull vertices (and every box, when > 0) collide by
   /// separating axes and face clipping (full contact patches) instead of GJK's point a step [-].
   int polyhedral_contact_max_vertices = 64;
+  /// Box-hull pairs that a separating axis proves farther apart than GJK reaches are not given to
+  /// GJK (separated_pairs.hpp); the contacts are the same bit for bit. Off: Bullet tests them all.
+  bool skip_separated_pairs = true;
 
   // Gripper model.
   UnderactuatedModel underactuated_model = UnderactuatedModel::rigid_bodies;

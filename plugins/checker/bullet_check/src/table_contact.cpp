@@ -158,10 +158,11 @@ struct TableContact::CreateFunc : btCollisionAlgorithmCreateFunc {
   }
 };
 
-TableContact::TableContact(btCollisionDispatcher& dispatcher, btCollisionConfiguration& config, double edge_guard_m)
+TableContact::TableContact(btCollisionDispatcher& dispatcher, btCollisionAlgorithmCreateFunc* box_hull,
+                           btCollisionAlgorithmCreateFunc* hull_box, double edge_guard_m)
     : create_(std::make_unique<CreateFunc>()) {
-  create_->box_hull = config.getCollisionAlgorithmCreateFunc(BOX_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE);
-  create_->hull_box = config.getCollisionAlgorithmCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE);
+  create_->box_hull = box_hull;
+  create_->hull_box = hull_box;
   create_->edge_guard_m = btScalar(edge_guard_m);
   dispatcher.registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE, create_.get());
   dispatcher.registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE, create_.get());

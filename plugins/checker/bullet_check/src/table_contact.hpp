@@ -24,12 +24,14 @@ struct TableContactCounts {
 };
 
 /// Routes a dispatcher's box-hull pairs with the table through the half-space test; every other
-/// box-hull pair keeps the algorithm the collision configuration gives it.
+/// box-hull pair, and the table's where the half-space does not apply, goes to `box_hull` or
+/// `hull_box` (the algorithms the dispatcher had for them).
 class TableContact {
  public:
   /// `edge_guard_m`: how far inside the top face's edges (and how little below its plane) every
   /// vertex of a hull must be for the half-space path; it must exceed any penetration depth.
-  TableContact(btCollisionDispatcher& dispatcher, btCollisionConfiguration& config, double edge_guard_m);
+  TableContact(btCollisionDispatcher& dispatcher, btCollisionAlgorithmCreateFunc* box_hull,
+               btCollisionAlgorithmCreateFunc* hull_box, double edge_guard_m);
   ~TableContact();
   TableContact(const TableContact&) = delete;
   TableContact& operator=(const TableContact&) = delete;

@@ -27,7 +27,9 @@ class TableWorld {
  public:
   explicit TableWorld(const btVector3& box_centre_m, double box_friction = 0.5) {
     dispatcher_ = std::make_unique<btCollisionDispatcher>(&config_);
-    contact_ = std::make_unique<TableContact>(*dispatcher_, config_, 0.01);
+    contact_ = std::make_unique<TableContact>(
+        *dispatcher_, config_.getCollisionAlgorithmCreateFunc(BOX_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE),
+        config_.getCollisionAlgorithmCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, BOX_SHAPE_PROXYTYPE), 0.01);
     world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), &broadphase_, &solver_, &config_);
     world_->setGravity(btVector3(0, 0, btScalar(-kGravity)));
     world_->getSolverInfo().m_numIterations = 30;

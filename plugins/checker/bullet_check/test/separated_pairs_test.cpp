@@ -1,0 +1,171 @@
+// Box-hull pairs proved apart (separated_pairs.hpp): the separation is a lower bound on the true
+// distance (known gaps by geometry; random poses against GJK's distance), and skipping the pairs
+// it proves apart leaves whole checks the same bit for bit.
+#include "separated_pairs.hpp"
+
+#include "bullet_checker.hpp"
+#include "test_support.hpp"
+
+#include <graspbench/gripper.hpp>
+#include <graspbench/mesh.hpp>
+#include <graspbench/primitives.hpp>
+#include <graspbench/rng.hpp>
+
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
+#include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
+#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include <unistd.h>
+
+namespace graspbench::bullet_check {
+namespace {
+
+namespace fs = std::filesystem;
+namespace t = testing;
+
+constexpr btScalar kMargin = 0.001;  // the checker's collision margin [m]
+
+/// A 20 mm cube of 8 points centred on the hull's origin.
+btConvexHullShape cube_hull() {
+  btConvexHullShape hull;
+  for (int i = 0; i < 8; ++i)
+    hull.addPoint(btVector3(i & 1 ? 0.01 : -0.01, i & 2 ? 0.01 : -0.01, i & 4 ? 0.01 : -0.01), false);
+  hull.recalcLocalAabb();
+  return hull;
+}
+
+btTransform pose(const btQuaternion& q, const btVector3& origin) { return btTransform(q, origin); }
+
+TEST(SeparatedPairs, FaceToFaceGapIsExact) {
+  // Box 40 x 10 x 10 mm at the origin, the cube's centre 50 mm along x: the faces are
+  // 50 - 10 - 20 mm apart, less the hull's 1 mm margin.
+  const btConvexHullShape hull = cube_hull();
+  const btScalar gap = box_hull_separation_m(btVector3(0.02, 0.005, 0.005), hull_points(hull), kMargin,
+                                             pose(btQuaternion::getIdentity(), btVector3(0.05, 0, 0)));
+  EXPECT_NEAR(gap, 0.019, 1e-6);
+}
+
+TEST(SeparatedPairs, CornerTowardsTheFaceGivesTheCornersGap) {
+  // The cube turned 45 deg about z points an edge at the box's +x face: that edge is at
+  // 50 - 10 sqrt(2) mm, so the gap is 50 - 10 sqrt(2) - 20 - 1 mm (the box's face separates).
+  const btConvexHullShape hull = cube_hull();
+  const btScalar gap = box_hull_separation_m(btVector3(0.02, 0.005, 0.005), hull_points(hull), kMargin,
+                                             pose(btQuaternion(btVector3(0, 0, 1), SIMD_PI / 4), btVector3(0.05, 0, 0)));
+  EXPECT_NEAR(gap, 0.05 - 0.01 * std::sqrt(2.0) - 0.021, 1e-6);
+}
+
+TEST(SeparatedPairs, OverlapIsNotSeparated) {
+  const btConvexHullShape hull = cube_hull();
+  EXPECT_LE(box_hull_separation_m(btVector3(0.02, 0.005, 0.005), hull_points(hull), kMargin,
+                                  pose(btQuaternion(btVector3(1, 1, 0), 0.3), btVector3(0.025, 0.004, 0))),
+            0);
+}
+
+/// GJK's distance between the box (its outer faces) and the margin-grown hull [m].
+double gjk_distance_m(const btBoxShape& box, const btConvexHullShape& hull, const btTransform& T_box_hull) {
+  btVoronoiSimplexSolver simplex;
+  btGjkEpaPenetrationDepthSolver epa;
+  btGjkPairDetector gjk(&box, &hull, &simplex, &epa);
+  btGjkPairDetector::ClosestPointInput input;
+  input.m_transformA = btTransform::getIdentity();
+  input.m_transformB = T_box_hull;
+  btPointCollector result;
+  gjk.getClosestPoints(input, result, nullptr);
+  EXPECT_TRUE(result.m_hasResult);
+  return result.m_distance;
+}
+
+TEST(SeparatedPairs, SeparationNeverExceedsTheDistance) {
+  // Random poses of a thin wall piece (8 points, like the mug's) around a finger box: the bound
+  // must never exceed GJK's distance, and it must prove most clearly separated pairs apart.
+  btBoxShape box(btVector3(0.011, 0.004, 0.02));  // half extents with the margin
+  box.setMargin(kMargin);
+  btConvexHullShape piece;
+  for (int i = 0; i < 8; ++i) {
+    const double a = (i & 1 ? 0.2 : -0.2), r = (i & 2 ? 0.041 : 0.037), z = (i & 4 ? 0.03 : -0.03);
+    piece.addPoint(btVector3(btScalar(r * std::cos(a)), btScalar(r * std::sin(a)), btScalar(z)), false);
+  }
+  piece.setMargin(kMargin);
+  piece.recalcLocalAabb();
+  const HullPoints points = hull_points(piece);
+  Rng rng(7);
+  int far = 0, proved = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const btVector3 axis(btScalar(standard_normal(rng)), btScalar(standard_normal(rng)),
+                         btScalar(standard_normal(rng)));
+    const btQuaternion q(axis.normalized(), btScalar(uniform_real(rng, 0, SIMD_2_PI)));
+    const btVector3 origin(btScalar(uniform_real(rng, -0.1, 0.1)), btScalar(uniform_real(rng, -0.1, 0.1)),
+                           btScalar(uniform_real(rng, -0.1, 0.1)));
+    const btTransform T_box_hull = pose(q, origin);
+    const double bound = box_hull_separation_m(box.getHalfExtentsWithMargin(), points, kMargin, T_box_hull);
+    const double distance = gjk_distance_m(box, piece, T_box_hull);
+    EXPECT_LE(bound, distance + 1e-5) << "pose " << i;
+    EXPECT_EQ(box_hull_apart(box.getHalfExtentsWithMargin(), points, kMargin, T_box_hull, 0.002), bound > 0.002)
+        << "pose " << i;
+    if (distance > 0.01) {
+      ++far;
+      if (bound > 0.002) ++proved;
+    }
+  }
+  ASSERT_GT(far, 200);
+  EXPECT_GT(proved, far / 2);
+}
+
+std::string file_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+/// One check with the skip on and off: the same outcome, slip, counters and trace, byte for byte.
+void expect_same_check(const Scene& scene, const Grasp& grasp, const GripperModel& gripper, const std::string& tag) {
+  const fs::path dir = fs::temp_directory_path() / ("separated_pairs_" + tag + "_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  CheckConfig off;
+  off.skip_separated_pairs = false;
+  const CheckResult with_skip = t::check(scene, grasp, gripper, CheckConfig{}, 1, dir / "on.json");
+  const CheckResult without = t::check(scene, grasp, gripper, off, 1, dir / "off.json");
+  ASSERT_EQ(with_skip.status, Status::ok) << with_skip.message;
+  EXPECT_EQ(with_skip.outcome, without.outcome);
+  EXPECT_EQ(with_skip.slip_m, without.slip_m);
+  EXPECT_EQ(with_skip.contact_count, without.contact_count);
+  for (const auto& [key, value] : without.diagnostics.values) {
+    if (key.rfind("separated_pairs_", 0) == 0) continue;
+    EXPECT_EQ(with_skip.diagnostics.values.at(key), value) << key;
+  }
+  EXPECT_GT(with_skip.diagnostics.values.at("separated_pairs_skipped"), 0);
+  EXPECT_EQ(without.diagnostics.values.at("separated_pairs_skipped"), 0);
+  const std::string on_trace = file_text(dir / "on.json");
+  EXPECT_FALSE(on_trace.empty());
+  EXPECT_TRUE(on_trace == file_text(dir / "off.json")) << "traces differ";
+  fs::remove_all(dir);
+}
+
+GripperModel shipped_gripper(const std::string& name) {
+  return load_gripper(std::string(GRASPBENCH_SOURCE_DIR "/configs/grippers/") + name + ".yaml");
+}
+
+Scene shipped_mug_scene() {
+  return t::table_scene(load_object(GRASPBENCH_SOURCE_DIR "/objects/mug/object.yaml"), Eigen::Isometry3d::Identity());
+}
+
+TEST(SeparatedPairs, SkippingLeavesAnUnderactuatedWrapTheSame) {
+  expect_same_check(shipped_mug_scene(), t::side_grasp({0, 0, 0.05}), shipped_gripper("robotiq_2f85"), "2f85");
+}
+
+TEST(SeparatedPairs, SkippingLeavesAParallelJawPinchTheSame) {
+  // The Franka Hand pinching the mug's wall top-down (80 mm, narrower than the 82 mm body).
+  Grasp grasp = t::top_down_grasp({0, 0.039, 0.07});
+  grasp.opening_width_m = 0.03;
+  expect_same_check(shipped_mug_scene(), grasp, shipped_gripper("franka_hand_like"), "franka");
+}
+
+}  // namespace
+}  // namespace graspbench::bullet_check
