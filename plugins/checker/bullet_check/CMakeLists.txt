@@ -10,7 +10,8 @@ add_library(bullet_check_core STATIC
   src/rigid_gripper.cpp
   src/swept_clearance.cpp
   src/table_contact.cpp
-  src/separated_pairs.cpp)
+  src/separated_pairs.cpp
+  src/row_solver.cpp)
 target_include_directories(bullet_check_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(bullet_check_core PUBLIC graspbench PkgConfig::BULLET)
 target_compile_options(bullet_check_core PRIVATE ${GRASPBENCH_WARNINGS})
@@ -25,6 +26,7 @@ graspbench_add_gtest(bullet_check_test
   SOURCES test/test_support.cpp test/convex_decomposition_test.cpp test/bullet_checker_test.cpp
           test/gripper_envelope_test.cpp test/swept_clearance_test.cpp test/rigid_gripper_test.cpp
           test/table_contact_test.cpp test/separated_pairs_test.cpp
+          test/same_check_test.cpp test/row_solver_test.cpp
   LIBRARIES bullet_check_core)
 
 graspbench_add_benchmark(bullet_check_bench

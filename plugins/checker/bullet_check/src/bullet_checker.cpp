@@ -1,6 +1,7 @@
 #include "bullet_checker.hpp"
 #include "rigid_gripper.hpp"
 #include "swept_clearance.hpp"
+#include "row_solver.hpp"
 #include "separated_pairs.hpp"
 #include "table_contact.hpp"
 
@@ -56,6 +57,9 @@ void describe(ParamVisitor& v, CheckConfig& c) {
   v.boolean("skip_separated_pairs", c.skip_separated_pairs,
             "Box-hull pairs a separating axis proves farther apart than GJK reaches skip GJK (the "
             "same contacts bit for bit, fewer collision tests); off: Bullet tests every pair.");
+  v.boolean("sse2_rows", c.sse2_rows,
+            "Rigid-body solver rows by SSE2 code doing Bullet's scalar arithmetic in its order (the same "
+            "impulses bit for bit); off: Bullet's scalar rows.");
   v.choice("underactuated_model", c.underactuated_model,
            {{"multibody", UnderactuatedModel::multibody}, {"rigid_bodies", UnderactuatedModel::rigid_bodies}},
            "Under-actuated hands: one Featherstone multibody, or a kinematic palm with hinged rigid "
@@ -445,7 +449,11 @@ class Sim {
     }
     table_contact_ = std::make_unique<TableContact>(*dispatcher_, box_hull, hull_box, kTableEdgeGuard_m);
     broadphase_ = std::make_unique<btDbvtBroadphase>();
-    solver_ = std::make_unique<btMultiBodyConstraintSolver>();
+    if (config.sse2_rows) {
+      solver_ = std::make_unique<Sse2ConstraintSolver>();
+    } else {
+      solver_ = std::make_unique<btMultiBodyConstraintSolver>();
+    }
     world_ = std::make_unique<GraspWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), collision_config_.get());
     world_->set_patch_limit(config.max_solver_points_per_patch, config.patch_normal_tolerance_rad);
     world_->setGravity(btVector3(0, 0, btScalar(-kGravity)));

@@ -42,6 +42,9 @@ struct CheckConfig {
   /// Box-hull pairs that a separating axis proves farther apart than GJK reaches are not given to
   /// GJK (separated_pairs.hpp); the contacts are the same bit for bit. Off: Bullet tests them all.
   bool skip_separated_pairs = true;
+  /// Rigid-body rows solved by SSE2 code doing Bullet's scalar arithmetic in its order
+  /// (row_solver.hpp): the same impulses bit for bit, faster. Off: Bullet's scalar rows.
+  bool sse2_rows = true;
 
   // Gripper model.
   UnderactuatedModel underactuated_model = UnderactuatedModel::rigid_bodies;

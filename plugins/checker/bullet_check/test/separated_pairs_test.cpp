@@ -1,14 +1,8 @@
 // Box-hull pairs proved apart (separated_pairs.hpp): the separation is a lower bound on the true
-// distance (known gaps by geometry; random poses against GJK's distance), and skipping the pairs
-// it proves apart leaves whole checks the same bit for bit.
+// distance (known gaps by geometry; random poses against GJK's distance). That skipping the
+// pairs it proves apart leaves whole checks the same bit for bit is in same_check_test.cpp.
 #include "separated_pairs.hpp"
 
-#include "bullet_checker.hpp"
-#include "test_support.hpp"
-
-#include <graspbench/gripper.hpp>
-#include <graspbench/mesh.hpp>
-#include <graspbench/primitives.hpp>
 #include <graspbench/rng.hpp>
 
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
@@ -18,18 +12,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
-#include <string>
-
-#include <unistd.h>
 
 namespace graspbench::bullet_check {
 namespace {
-
-namespace fs = std::filesystem;
-namespace t = testing;
 
 constexpr btScalar kMargin = 0.001;  // the checker's collision margin [m]
 
@@ -117,54 +102,6 @@ TEST(SeparatedPairs, SeparationNeverExceedsTheDistance) {
   }
   ASSERT_GT(far, 200);
   EXPECT_GT(proved, far / 2);
-}
-
-std::string file_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-/// One check with the skip on and off: the same outcome, slip, counters and trace, byte for byte.
-void expect_same_check(const Scene& scene, const Grasp& grasp, const GripperModel& gripper, const std::string& tag) {
-  const fs::path dir = fs::temp_directory_path() / ("separated_pairs_" + tag + "_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  CheckConfig off;
-  off.skip_separated_pairs = false;
-  const CheckResult with_skip = t::check(scene, grasp, gripper, CheckConfig{}, 1, dir / "on.json");
-  const CheckResult without = t::check(scene, grasp, gripper, off, 1, dir / "off.json");
-  ASSERT_EQ(with_skip.status, Status::ok) << with_skip.message;
-  EXPECT_EQ(with_skip.outcome, without.outcome);
-  EXPECT_EQ(with_skip.slip_m, without.slip_m);
-  EXPECT_EQ(with_skip.contact_count, without.contact_count);
-  for (const auto& [key, value] : without.diagnostics.values) {
-    if (key.rfind("separated_pairs_", 0) == 0) continue;
-    EXPECT_EQ(with_skip.diagnostics.values.at(key), value) << key;
-  }
-  EXPECT_GT(with_skip.diagnostics.values.at("separated_pairs_skipped"), 0);
-  EXPECT_EQ(without.diagnostics.values.at("separated_pairs_skipped"), 0);
-  const std::string on_trace = file_text(dir / "on.json");
-  EXPECT_FALSE(on_trace.empty());
-  EXPECT_TRUE(on_trace == file_text(dir / "off.json")) << "traces differ";
-  fs::remove_all(dir);
-}
-
-GripperModel shipped_gripper(const std::string& name) {
-  return load_gripper(std::string(GRASPBENCH_SOURCE_DIR "/configs/grippers/") + name + ".yaml");
-}
-
-Scene shipped_mug_scene() {
-  return t::table_scene(load_object(GRASPBENCH_SOURCE_DIR "/objects/mug/object.yaml"), Eigen::Isometry3d::Identity());
-}
-
-TEST(SeparatedPairs, SkippingLeavesAnUnderactuatedWrapTheSame) {
-  expect_same_check(shipped_mug_scene(), t::side_grasp({0, 0, 0.05}), shipped_gripper("robotiq_2f85"), "2f85");
-}
-
-TEST(SeparatedPairs, SkippingLeavesAParallelJawPinchTheSame) {
-  // The Franka Hand pinching the mug's wall top-down (80 mm, narrower than the 82 mm body).
-  Grasp grasp = t::top_down_grasp({0, 0.039, 0.07});
-  grasp.opening_width_m = 0.03;
-  expect_same_check(shipped_mug_scene(), grasp, shipped_gripper("franka_hand_like"), "franka");
 }
 
 }  // namespace

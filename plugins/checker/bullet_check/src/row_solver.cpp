@@ -1,0 +1,102 @@
+#include "row_solver.hpp"
+
+#ifdef GRASPBENCH_SSE2_ROWS
+#include <emmintrin.h>
+#endif
+
+namespace graspbench::bullet_check {
+
+#ifdef GRASPBENCH_SSE2_ROWS
+namespace {
+
+// Bullet's Linux build does not align its vectors (ATTRIBUTE_ALIGNED16 is empty there).
+__m128 load(const btVector3& v) { return _mm_loadu_ps(v.m_floats); }
+
+/// x·y as btVector3::dot rounds it: (x0 y0 + x1 y1) + x2 y2, in lane 0.
+__m128 dot3(__m128 x, __m128 y) {
+  const __m128 p = _mm_mul_ps(x, y);
+  const __m128 p1 = _mm_shuffle_ps(p, p, _MM_SHUFFLE(1, 1, 1, 1));
+  return _mm_add_ss(_mm_add_ss(p, p1), _mm_movehl_ps(p, p));
+}
+
+/// The row's velocity change seen by one body: n·Δv + (r × n)·Δω, as Bullet sums it.
+float row_velocity(const btVector3& normal, const btVector3& r_cross_n, btSolverBody& body) {
+  return _mm_cvtss_f32(_mm_add_ss(dot3(load(normal), load(body.internalGetDeltaLinearVelocity())),
+                                  dot3(load(r_cross_n), load(body.internalGetDeltaAngularVelocity()))));
+}
+
+/// btSolverBody::internalApplyImpulse: Δv += ((n m⁻¹) λ) f_lin, Δω += a (λ f_ang), lanes x, y, z
+/// (w left as it is).
+void apply_impulse(btSolverBody& body, const btVector3& normal, const btVector3& angular_component, float impulse) {
+  if (!body.m_originalBody) return;
+  const __m128 xyz = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
+  const __m128 lambda = _mm_set1_ps(impulse);
+  const __m128 linear = _mm_mul_ps(_mm_mul_ps(_mm_mul_ps(load(normal), load(body.internalGetInvMass())), lambda),
+                                   load(body.m_linearFactor));
+  const __m128 angular = _mm_mul_ps(load(angular_component), _mm_mul_ps(lambda, load(body.m_angularFactor)));
+  btVector3& dv = body.internalGetDeltaLinearVelocity();
+  btVector3& dw = body.internalGetDeltaAngularVelocity();
+  _mm_storeu_ps(dv.m_floats, _mm_add_ps(load(dv), _mm_and_ps(linear, xyz)));
+  _mm_storeu_ps(dw.m_floats, _mm_add_ps(load(dw), _mm_and_ps(angular, xyz)));
+}
+
+/// The unclamped impulse change of the row, rounded as Bullet's scalar reference rounds it.
+float unclamped_change(btSolverBody& a, btSolverBody& b, const btSolverConstraint& row) {
+  float change = row.m_rhs - btScalar(row.m_appliedImpulse) * row.m_cfm;
+  const float va = row_velocity(row.m_contactNormal1, row.m_relpos1CrossNormal, a);
+  const float vb = row_velocity(row.m_contactNormal2, row.m_relpos2CrossNormal, b);
+  change -= va * row.m_jacDiagABInv;
+  change -= vb * row.m_jacDiagABInv;
+  return change;
+}
+
+btScalar finish_row(btSolverBody& a, btSolverBody& b, const btSolverConstraint& row, float change) {
+  apply_impulse(a, row.m_contactNormal1, row.m_angularComponentA, change);
+  apply_impulse(b, row.m_contactNormal2, row.m_angularComponentB, change);
+  return btScalar(change * (1. / row.m_jacDiagABInv));  // in double, as Bullet's residual is
+}
+
+}  // namespace
+
+btScalar solve_row_generic(btSolverBody& a, btSolverBody& b, const btSolverConstraint& row) {
+  float change = unclamped_change(a, b, row);
+  const float sum = btScalar(row.m_appliedImpulse) + change;
+  if (sum < row.m_lowerLimit) {
+    change = row.m_lowerLimit - row.m_appliedImpulse;
+    row.m_appliedImpulse = row.m_lowerLimit;
+  } else if (sum > row.m_upperLimit) {
+    change = row.m_upperLimit - row.m_appliedImpulse;
+    row.m_appliedImpulse = row.m_upperLimit;
+  } else {
+    row.m_appliedImpulse = sum;
+  }
+  return finish_row(a, b, row, change);
+}
+
+btScalar solve_row_lower_limit(btSolverBody& a, btSolverBody& b, const btSolverConstraint& row) {
+  float change = unclamped_change(a, b, row);
+  const float sum = btScalar(row.m_appliedImpulse) + change;
+  if (sum < row.m_lowerLimit) {
+    change = row.m_lowerLimit - row.m_appliedImpulse;
+    row.m_appliedImpulse = row.m_lowerLimit;
+  } else {
+    row.m_appliedImpulse = sum;
+  }
+  return finish_row(a, b, row, change);
+}
+#endif
+
+btScalar Sse2ConstraintSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, int body_count,
+                                                            btPersistentManifold** manifolds, int manifold_count,
+                                                            btTypedConstraint** constraints, int constraint_count,
+                                                            const btContactSolverInfo& info, btIDebugDraw* debug_draw) {
+  const btScalar result = btMultiBodyConstraintSolver::solveGroupCacheFriendlySetup(
+      bodies, body_count, manifolds, manifold_count, constraints, constraint_count, info, debug_draw);
+#ifdef GRASPBENCH_SSE2_ROWS
+  setConstraintRowSolverGeneric(&solve_row_generic);
+  setConstraintRowSolverLowerLimit(&solve_row_lower_limit);
+#endif
+  return result;
+}
+
+}  // namespace graspbench::bullet_check
