@@ -86,6 +86,74 @@ btScalar solve_row_lower_limit(btSolverBody& a, btSolverBody& b, const btSolverC
 }
 #endif
 
+#ifdef GRASPBENCH_SSE2_ROWS
+bool Sse2ConstraintSolver::rigid_rows_only(const btContactSolverInfo& info) const {
+  return m_multiBodyNonContactConstraints.size() == 0 && m_multiBodyNormalContactConstraints.size() == 0 &&
+         m_multiBodyFrictionContactConstraints.size() == 0 && m_multiBodyTorsionalFrictionContactConstraints.size() == 0 &&
+         m_multiBodySpinningFrictionContactConstraints.size() == 0 &&
+         (info.m_solverMode & (SOLVER_RANDMIZE_ORDER | SOLVER_INTERLEAVE_CONTACT_AND_FRICTION_CONSTRAINTS)) == 0;
+}
+
+// btSequentialImpulseConstraintSolver::solveSingleIteration without random order or interleaving:
+// joint rows, the typed constraints' own solve, contact normals, friction (limits from the
+// normal's impulse), rolling friction (capped at its coefficient); the largest squared residual.
+btScalar Sse2ConstraintSolver::solve_rigid_iteration(int iteration, btTypedConstraint** constraints,
+                                                     int constraint_count, const btContactSolverInfo& info) {
+  btScalar residual = 0;
+  auto generic = [&](btSolverConstraint& row) {
+    const btScalar r = solve_row_generic(m_tmpSolverBodyPool[row.m_solverBodyIdA], m_tmpSolverBodyPool[row.m_solverBodyIdB], row);
+    residual = btMax(residual, r * r);
+  };
+  for (int j = 0; j < m_tmpSolverNonContactConstraintPool.size(); ++j) {
+    btSolverConstraint& row = m_tmpSolverNonContactConstraintPool[m_orderNonContactConstraintPool[j]];
+    if (iteration < row.m_overrideNumSolverIterations) generic(row);
+  }
+  if (iteration >= info.m_numIterations) return residual;
+  for (int j = 0; j < constraint_count; ++j) {
+    if (!constraints[j]->isEnabled()) continue;
+    const int a = getOrInitSolverBody(constraints[j]->getRigidBodyA(), info.m_timeStep);
+    const int b = getOrInitSolverBody(constraints[j]->getRigidBodyB(), info.m_timeStep);
+    constraints[j]->solveConstraintObsolete(m_tmpSolverBodyPool[a], m_tmpSolverBodyPool[b], info.m_timeStep);
+  }
+  for (int j = 0; j < m_tmpSolverContactConstraintPool.size(); ++j) {
+    const btSolverConstraint& row = m_tmpSolverContactConstraintPool[m_orderTmpConstraintPool[j]];
+    const btScalar r =
+        solve_row_lower_limit(m_tmpSolverBodyPool[row.m_solverBodyIdA], m_tmpSolverBodyPool[row.m_solverBodyIdB], row);
+    residual = btMax(residual, r * r);
+  }
+  for (int j = 0; j < m_tmpSolverContactFrictionConstraintPool.size(); ++j) {
+    btSolverConstraint& row = m_tmpSolverContactFrictionConstraintPool[m_orderFrictionConstraintPool[j]];
+    const btScalar normal_impulse = m_tmpSolverContactConstraintPool[row.m_frictionIndex].m_appliedImpulse;
+    if (!(normal_impulse > btScalar(0))) continue;
+    row.m_lowerLimit = -(row.m_friction * normal_impulse);
+    row.m_upperLimit = row.m_friction * normal_impulse;
+    generic(row);
+  }
+  for (int j = 0; j < m_tmpSolverContactRollingFrictionConstraintPool.size(); ++j) {
+    btSolverConstraint& row = m_tmpSolverContactRollingFrictionConstraintPool[j];
+    const btScalar normal_impulse = m_tmpSolverContactConstraintPool[row.m_frictionIndex].m_appliedImpulse;
+    if (!(normal_impulse > btScalar(0))) continue;
+    btScalar magnitude = row.m_friction * normal_impulse;
+    if (magnitude > row.m_friction) magnitude = row.m_friction;
+    row.m_lowerLimit = -magnitude;
+    row.m_upperLimit = magnitude;
+    generic(row);
+  }
+  return residual;
+}
+#endif
+
+btScalar Sse2ConstraintSolver::solveSingleIteration(int iteration, btCollisionObject** bodies, int body_count,
+                                                    btPersistentManifold** manifolds, int manifold_count,
+                                                    btTypedConstraint** constraints, int constraint_count,
+                                                    const btContactSolverInfo& info, btIDebugDraw* debug_draw) {
+#ifdef GRASPBENCH_SSE2_ROWS
+  if (rigid_rows_only(info)) return solve_rigid_iteration(iteration, constraints, constraint_count, info);
+#endif
+  return btMultiBodyConstraintSolver::solveSingleIteration(iteration, bodies, body_count, manifolds, manifold_count,
+                                                           constraints, constraint_count, info, debug_draw);
+}
+
 btScalar Sse2ConstraintSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, int body_count,
                                                             btPersistentManifold** manifolds, int manifold_count,
                                                             btTypedConstraint** constraints, int constraint_count,

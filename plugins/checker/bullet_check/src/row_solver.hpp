@@ -26,13 +26,26 @@ btScalar solve_row_generic(btSolverBody& a, btSolverBody& b, const btSolverConst
 btScalar solve_row_lower_limit(btSolverBody& a, btSolverBody& b, const btSolverConstraint& row);
 #endif
 
-/// btMultiBodyConstraintSolver that puts the rows above in place after each step's set-up (Bullet
-/// resets its row functions there whenever the solver mode changes).
+/// btMultiBodyConstraintSolver with the rows above. It puts them in place after each step's
+/// set-up (Bullet resets its row functions there whenever the solver mode changes), and when an
+/// island has rigid-body rows only (no multibody in it: a rigid-body hand) it runs Bullet's
+/// sequential iteration over them itself, in Bullet's order, with the rows inlined.
 class Sse2ConstraintSolver : public btMultiBodyConstraintSolver {
  public:
   btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int body_count, btPersistentManifold** manifolds,
                                         int manifold_count, btTypedConstraint** constraints, int constraint_count,
                                         const btContactSolverInfo& info, btIDebugDraw* debug_draw) override;
+
+ protected:
+  btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int body_count,
+                                btPersistentManifold** manifolds, int manifold_count, btTypedConstraint** constraints,
+                                int constraint_count, const btContactSolverInfo& info,
+                                btIDebugDraw* debug_draw) override;
+
+ private:
+  bool rigid_rows_only(const btContactSolverInfo& info) const;
+  btScalar solve_rigid_iteration(int iteration, btTypedConstraint** constraints, int constraint_count,
+                                 const btContactSolverInfo& info);
 };
 
 }  // namespace graspbench::bullet_check
