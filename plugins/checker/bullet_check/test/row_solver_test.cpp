@@ -5,6 +5,7 @@
 
 #include <graspbench/rng.hpp>
 
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
@@ -93,15 +94,31 @@ TEST(Sse2Rows, LowerLimitRowIsBulletsScalarRowBitForBit) {
 }
 
 TEST(Sse2Rows, SolverPutsTheRowsInPlaceForEveryStep) {
-  // After a step's set-up the solver's row functions are the SSE2 ones, whatever the mode.
+  // A box resting on a static box, stepped with two solver modes: after each step's set-up the
+  // solver's row functions are the SSE2 ones (Bullet resets them when the mode changes).
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher(&config);
+  btDbvtBroadphase broadphase;
   Sse2ConstraintSolver solver;
-  btContactSolverInfo info;
-  for (const int mode : {info.m_solverMode, info.m_solverMode | SOLVER_USE_2_FRICTION_DIRECTIONS}) {
-    info.m_solverMode = mode;
-    solver.solveGroupCacheFriendlySetup(nullptr, 0, nullptr, 0, nullptr, 0, info, nullptr);
+  btMultiBodyDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
+  btBoxShape ground_shape(btVector3(1, 1, 0.1));
+  btRigidBody ground(btRigidBody::btRigidBodyConstructionInfo(0, nullptr, &ground_shape));
+  ground.setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -0.1)));
+  btBoxShape box_shape(btVector3(0.05, 0.05, 0.05));
+  btVector3 inertia;
+  box_shape.calculateLocalInertia(1, inertia);
+  btRigidBody box(btRigidBody::btRigidBodyConstructionInfo(1, nullptr, &box_shape, inertia));
+  box.setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(0, 0, 0.049)));
+  world.addRigidBody(&ground);
+  world.addRigidBody(&box);
+  for (const int extra : {0, int(SOLVER_USE_2_FRICTION_DIRECTIONS)}) {
+    world.getSolverInfo().m_solverMode |= extra;
+    world.stepSimulation(btScalar(1.0 / 240), 0, btScalar(1.0 / 240));
     EXPECT_EQ(solver.getActiveConstraintRowSolverGeneric(), &solve_row_generic);
     EXPECT_EQ(solver.getActiveConstraintRowSolverLowerLimit(), &solve_row_lower_limit);
   }
+  world.removeRigidBody(&box);
+  world.removeRigidBody(&ground);
 }
 
 #endif
