@@ -136,7 +136,10 @@ class SeparatedPairAlgorithm : public btActivatingCollisionAlgorithm {
     return true;
   }
 
-  /// Apart by more than GJK's reach beyond the margins: the manifold's breaking threshold.
+  /// Apart by more than the manifold's breaking threshold, as Bullet measures the pair. With both
+  /// shapes polyhedral, btConvexConvexAlgorithm adds GJK's point at the distance from the box to
+  /// the hull's points without the hull's margin (and clips only below 0); otherwise GJK's point
+  /// is at the distance between the margin-grown shapes.
   bool proved_apart(const btCollisionObjectWrapper* w0, const btCollisionObjectWrapper* w1,
                     const btManifoldResult* result) {
     const btCollisionObjectWrapper* box = box_first_ ? w0 : w1;
@@ -147,7 +150,9 @@ class SeparatedPairAlgorithm : public btActivatingCollisionAlgorithm {
     const auto* box_shape = static_cast<const btBoxShape*>(box->getCollisionShape());
     const btScalar threshold = manifolds_[0]->getContactBreakingThreshold() + result->m_closestPointDistanceThreshold;
     const btTransform T_box_hull = box->getWorldTransform().inverseTimes(hull->getWorldTransform());
-    return box_hull_apart(box_shape->getHalfExtentsWithMargin(), hull_points_, hull_shape->getMargin(), T_box_hull,
+    const bool polyhedral = box_shape->getConvexPolyhedron() && hull_shape->getConvexPolyhedron();
+    const btScalar hull_margin_m = polyhedral ? btScalar(0) : hull_shape->getMargin();
+    return box_hull_apart(box_shape->getHalfExtentsWithMargin(), hull_points_, hull_margin_m, T_box_hull,
                           threshold + kRoundingGuard_m);
   }
 

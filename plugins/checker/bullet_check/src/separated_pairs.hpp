@@ -3,15 +3,16 @@
 /// Box-hull pairs proved apart without GJK.
 ///
 /// Bullet runs GJK on every box-hull pair whose world bounding boxes overlap, and a finger box
-/// beside a curved object overlaps the boxes of many convex pieces it is centimetres from. GJK
-/// adds a contact point only when the two shapes (margins included) come within the manifold's
-/// breaking threshold, and the face clipping only when they overlap. A separating axis is a
-/// lower bound on their distance: when the box's three face axes, or the piece's bounding box
-/// axes, already separate the pair by more than that threshold, GJK would add nothing, so it is
-/// not run. The first test of a pair and any pair whose manifold still holds points run as Bullet
-/// runs them, so manifolds are made and refreshed exactly as before: the contacts, and so the
-/// whole simulation, are the same bit for bit (docs/physics_check.md, "Speed work (session 5):
-/// separated pairs").
+/// beside a curved object overlaps the boxes of many convex pieces it is centimetres from.
+/// btConvexConvexAlgorithm adds a contact point only when the pair comes within the manifold's
+/// breaking threshold, measured from the box to the hull's points when both shapes have
+/// polyhedral features (the hull's margin left out; the face clipping only below 0), and between
+/// the margin-grown shapes otherwise. A separating axis is a lower bound on that distance: when
+/// the box's three face axes, or the piece's bounding-box axes, already separate the pair by
+/// more than the threshold, GJK would add nothing, so it is not run. The first test of a pair
+/// and any pair whose manifold still holds points run as Bullet runs them, so manifolds are made
+/// and refreshed exactly as before: the contacts, and so the whole simulation, are the same bit
+/// for bit (docs/physics_check.md, "Speed work (session 5): separated pairs").
 
 #include <btBulletCollisionCommon.h>
 

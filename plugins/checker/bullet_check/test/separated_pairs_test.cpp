@@ -104,5 +104,64 @@ TEST(SeparatedPairs, SeparationNeverExceedsTheDistance) {
   EXPECT_GT(proved, far / 2);
 }
 
+TEST(SeparatedPairs, PairsProvedApartGetNoPointFromBullet) {
+  // Bullet's own box-hull algorithm on random poses near contact (both shapes polyhedral, as the
+  // checker builds them): wherever the bound proves the pair apart by the manifold's breaking
+  // threshold, measuring the box to the hull's points without the hull's margin as
+  // btConvexConvexAlgorithm does, Bullet adds no point. Many of those poses are within the
+  // hull's margin, where the margin-grown bound would not have proved them apart.
+  btBoxShape box(btVector3(0.011, 0.004, 0.02));
+  box.setMargin(kMargin);
+  box.initializePolyhedralFeatures();
+  btConvexHullShape piece;
+  for (int i = 0; i < 8; ++i) {
+    const double a = (i & 1 ? 0.2 : -0.2), r = (i & 2 ? 0.041 : 0.037), z = (i & 4 ? 0.03 : -0.03);
+    piece.addPoint(btVector3(btScalar(r * std::cos(a)), btScalar(r * std::sin(a)), btScalar(z)), false);
+  }
+  piece.setMargin(kMargin);
+  piece.recalcLocalAabb();
+  piece.initializePolyhedralFeatures();
+  const HullPoints points = hull_points(piece);
+
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher(&config);
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world(&dispatcher, &broadphase, &config);
+  btCollisionObject box_object, piece_object;
+  box_object.setCollisionShape(&box);
+  piece_object.setCollisionShape(&piece);
+  world.addCollisionObject(&box_object);
+  world.addCollisionObject(&piece_object);
+
+  Rng rng(3);
+  int tested = 0, proved = 0, proved_within_margin = 0;
+  for (int i = 0; i < 6000; ++i) {
+    const btVector3 axis(btScalar(standard_normal(rng)), btScalar(standard_normal(rng)),
+                         btScalar(standard_normal(rng)));
+    const btQuaternion q(axis.normalized(), btScalar(uniform_real(rng, 0, SIMD_2_PI)));
+    // The piece's centre (0.039, 0, 0) placed near the box's +y face, within a few millimetres.
+    const btVector3 offset(btScalar(uniform_real(rng, -0.02, 0.02)), btScalar(uniform_real(rng, 0.02, 0.06)),
+                           btScalar(uniform_real(rng, -0.03, 0.03)));
+    const btTransform T_box_hull(q, offset - btMatrix3x3(q) * btVector3(btScalar(0.039), 0, 0));
+    box_object.setWorldTransform(btTransform::getIdentity());
+    piece_object.setWorldTransform(T_box_hull);
+    for (int m = 0; m < dispatcher.getNumManifolds(); ++m) dispatcher.getManifoldByIndexInternal(m)->clearManifold();
+    world.performDiscreteCollisionDetection();
+    if (dispatcher.getNumManifolds() == 0) continue;  // bounding boxes apart: Bullet tests nothing
+    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(0);
+    const btScalar threshold = manifold->getContactBreakingThreshold();
+    ++tested;
+    if (!box_hull_apart(box.getHalfExtentsWithMargin(), points, 0, T_box_hull, threshold)) continue;
+    ++proved;
+    EXPECT_EQ(manifold->getNumContacts(), 0) << "pose " << i;
+    if (!box_hull_apart(box.getHalfExtentsWithMargin(), points, kMargin, T_box_hull, threshold)) ++proved_within_margin;
+  }
+  ASSERT_GT(tested, 2000);
+  EXPECT_GT(proved, tested / 4);
+  EXPECT_GT(proved_within_margin, 50) << proved << " proved of " << tested;
+  world.removeCollisionObject(&piece_object);
+  world.removeCollisionObject(&box_object);
+}
+
 }  // namespace
 }  // namespace graspbench::bullet_check
