@@ -50,7 +50,20 @@ float unclamped_change(btSolverBody& a, btSolverBody& b, const btSolverConstrain
   return change;
 }
 
-btScalar finish_row(btSolverBody& a, btSolverBody& b, const btSolverConstraint& row, float change) {
+/// Clamps the row's accumulated impulse to its limits (the upper one only when `has_upper`) as
+/// Bullet's scalar reference does, and solves it: the velocity changes and Bullet's residual.
+btScalar clamp_and_apply(btSolverBody& a, btSolverBody& b, const btSolverConstraint& row, bool has_upper) {
+  float change = unclamped_change(a, b, row);
+  const float sum = btScalar(row.m_appliedImpulse) + change;
+  if (sum < row.m_lowerLimit) {
+    change = row.m_lowerLimit - row.m_appliedImpulse;
+    row.m_appliedImpulse = row.m_lowerLimit;
+  } else if (has_upper && sum > row.m_upperLimit) {
+    change = row.m_upperLimit - row.m_appliedImpulse;
+    row.m_appliedImpulse = row.m_upperLimit;
+  } else {
+    row.m_appliedImpulse = sum;
+  }
   apply_impulse(a, row.m_contactNormal1, row.m_angularComponentA, change);
   apply_impulse(b, row.m_contactNormal2, row.m_angularComponentB, change);
   return btScalar(change * (1. / row.m_jacDiagABInv));  // in double, as Bullet's residual is
@@ -59,34 +72,13 @@ btScalar finish_row(btSolverBody& a, btSolverBody& b, const btSolverConstraint& 
 }  // namespace
 
 btScalar solve_row_generic(btSolverBody& a, btSolverBody& b, const btSolverConstraint& row) {
-  float change = unclamped_change(a, b, row);
-  const float sum = btScalar(row.m_appliedImpulse) + change;
-  if (sum < row.m_lowerLimit) {
-    change = row.m_lowerLimit - row.m_appliedImpulse;
-    row.m_appliedImpulse = row.m_lowerLimit;
-  } else if (sum > row.m_upperLimit) {
-    change = row.m_upperLimit - row.m_appliedImpulse;
-    row.m_appliedImpulse = row.m_upperLimit;
-  } else {
-    row.m_appliedImpulse = sum;
-  }
-  return finish_row(a, b, row, change);
+  return clamp_and_apply(a, b, row, true);
 }
 
 btScalar solve_row_lower_limit(btSolverBody& a, btSolverBody& b, const btSolverConstraint& row) {
-  float change = unclamped_change(a, b, row);
-  const float sum = btScalar(row.m_appliedImpulse) + change;
-  if (sum < row.m_lowerLimit) {
-    change = row.m_lowerLimit - row.m_appliedImpulse;
-    row.m_appliedImpulse = row.m_lowerLimit;
-  } else {
-    row.m_appliedImpulse = sum;
-  }
-  return finish_row(a, b, row, change);
+  return clamp_and_apply(a, b, row, false);
 }
-#endif
 
-#ifdef GRASPBENCH_SSE2_ROWS
 bool Sse2ConstraintSolver::rigid_rows_only(const btContactSolverInfo& info) const {
   return m_multiBodyNonContactConstraints.size() == 0 && m_multiBodyNormalContactConstraints.size() == 0 &&
          m_multiBodyFrictionContactConstraints.size() == 0 && m_multiBodyTorsionalFrictionContactConstraints.size() == 0 &&

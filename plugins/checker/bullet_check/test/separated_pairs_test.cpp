@@ -54,6 +54,23 @@ TEST(SeparatedPairs, OverlapIsNotSeparated) {
             0);
 }
 
+/// A thin wall piece like the shipped mug's: 8 points, 4 mm thick at radius 37-41 mm, 60 mm high.
+btConvexHullShape wall_piece() {
+  btConvexHullShape piece;
+  for (int i = 0; i < 8; ++i) {
+    const double a = (i & 1 ? 0.2 : -0.2), r = (i & 2 ? 0.041 : 0.037), z = (i & 4 ? 0.03 : -0.03);
+    piece.addPoint(btVector3(btScalar(r * std::cos(a)), btScalar(r * std::sin(a)), btScalar(z)), false);
+  }
+  piece.setMargin(kMargin);
+  piece.recalcLocalAabb();
+  return piece;
+}
+
+btQuaternion random_rotation(Rng& rng) {
+  const btVector3 axis(btScalar(standard_normal(rng)), btScalar(standard_normal(rng)), btScalar(standard_normal(rng)));
+  return btQuaternion(axis.normalized(), btScalar(uniform_real(rng, 0, SIMD_2_PI)));
+}
+
 /// GJK's distance between the box (its outer faces) and the margin-grown hull [m].
 double gjk_distance_m(const btBoxShape& box, const btConvexHullShape& hull, const btTransform& T_box_hull) {
   btVoronoiSimplexSolver simplex;
@@ -73,20 +90,12 @@ TEST(SeparatedPairs, SeparationNeverExceedsTheDistance) {
   // must never exceed GJK's distance, and it must prove most clearly separated pairs apart.
   btBoxShape box(btVector3(0.011, 0.004, 0.02));  // half extents with the margin
   box.setMargin(kMargin);
-  btConvexHullShape piece;
-  for (int i = 0; i < 8; ++i) {
-    const double a = (i & 1 ? 0.2 : -0.2), r = (i & 2 ? 0.041 : 0.037), z = (i & 4 ? 0.03 : -0.03);
-    piece.addPoint(btVector3(btScalar(r * std::cos(a)), btScalar(r * std::sin(a)), btScalar(z)), false);
-  }
-  piece.setMargin(kMargin);
-  piece.recalcLocalAabb();
+  const btConvexHullShape piece = wall_piece();
   const HullPoints points = hull_points(piece);
   Rng rng(7);
   int far = 0, proved = 0;
   for (int i = 0; i < 2000; ++i) {
-    const btVector3 axis(btScalar(standard_normal(rng)), btScalar(standard_normal(rng)),
-                         btScalar(standard_normal(rng)));
-    const btQuaternion q(axis.normalized(), btScalar(uniform_real(rng, 0, SIMD_2_PI)));
+    const btQuaternion q = random_rotation(rng);
     const btVector3 origin(btScalar(uniform_real(rng, -0.1, 0.1)), btScalar(uniform_real(rng, -0.1, 0.1)),
                            btScalar(uniform_real(rng, -0.1, 0.1)));
     const btTransform T_box_hull = pose(q, origin);
@@ -113,13 +122,7 @@ TEST(SeparatedPairs, PairsProvedApartGetNoPointFromBullet) {
   btBoxShape box(btVector3(0.011, 0.004, 0.02));
   box.setMargin(kMargin);
   box.initializePolyhedralFeatures();
-  btConvexHullShape piece;
-  for (int i = 0; i < 8; ++i) {
-    const double a = (i & 1 ? 0.2 : -0.2), r = (i & 2 ? 0.041 : 0.037), z = (i & 4 ? 0.03 : -0.03);
-    piece.addPoint(btVector3(btScalar(r * std::cos(a)), btScalar(r * std::sin(a)), btScalar(z)), false);
-  }
-  piece.setMargin(kMargin);
-  piece.recalcLocalAabb();
+  btConvexHullShape piece = wall_piece();
   piece.initializePolyhedralFeatures();
   const HullPoints points = hull_points(piece);
 
@@ -136,9 +139,7 @@ TEST(SeparatedPairs, PairsProvedApartGetNoPointFromBullet) {
   Rng rng(3);
   int tested = 0, proved = 0, proved_within_margin = 0;
   for (int i = 0; i < 6000; ++i) {
-    const btVector3 axis(btScalar(standard_normal(rng)), btScalar(standard_normal(rng)),
-                         btScalar(standard_normal(rng)));
-    const btQuaternion q(axis.normalized(), btScalar(uniform_real(rng, 0, SIMD_2_PI)));
+    const btQuaternion q = random_rotation(rng);
     // The piece's centre (0.039, 0, 0) placed near the box's +y face, within a few millimetres.
     const btVector3 offset(btScalar(uniform_real(rng, -0.02, 0.02)), btScalar(uniform_real(rng, 0.02, 0.06)),
                            btScalar(uniform_real(rng, -0.03, 0.03)));
