@@ -50,15 +50,16 @@ float unclamped_change(btSolverBody& a, btSolverBody& b, const btSolverConstrain
   return change;
 }
 
-/// Clamps the row's accumulated impulse to its limits (the upper one only when `has_upper`) as
+/// Clamps the row's accumulated impulse to its limits (the upper one only when `kHasUpper`) as
 /// Bullet's scalar reference does, and solves it: the velocity changes and Bullet's residual.
-btScalar clamp_and_apply(btSolverBody& a, btSolverBody& b, const btSolverConstraint& row, bool has_upper) {
+template <bool kHasUpper>
+btScalar clamp_and_apply(btSolverBody& a, btSolverBody& b, const btSolverConstraint& row) {
   float change = unclamped_change(a, b, row);
   const float sum = btScalar(row.m_appliedImpulse) + change;
   if (sum < row.m_lowerLimit) {
     change = row.m_lowerLimit - row.m_appliedImpulse;
     row.m_appliedImpulse = row.m_lowerLimit;
-  } else if (has_upper && sum > row.m_upperLimit) {
+  } else if (kHasUpper && sum > row.m_upperLimit) {
     change = row.m_upperLimit - row.m_appliedImpulse;
     row.m_appliedImpulse = row.m_upperLimit;
   } else {
@@ -72,11 +73,11 @@ btScalar clamp_and_apply(btSolverBody& a, btSolverBody& b, const btSolverConstra
 }  // namespace
 
 btScalar solve_row_generic(btSolverBody& a, btSolverBody& b, const btSolverConstraint& row) {
-  return clamp_and_apply(a, b, row, true);
+  return clamp_and_apply<true>(a, b, row);
 }
 
 btScalar solve_row_lower_limit(btSolverBody& a, btSolverBody& b, const btSolverConstraint& row) {
-  return clamp_and_apply(a, b, row, false);
+  return clamp_and_apply<false>(a, b, row);
 }
 
 bool Sse2ConstraintSolver::rigid_rows_only(const btContactSolverInfo& info) const {
