@@ -115,5 +115,33 @@ TEST_F(RunnerTest, ResumeSkipsWrittenRecordsAndRepairsATornLine) {
   EXPECT_EQ(read_jsonl(out / "results.jsonl").size(), 8u);
 }
 
+TEST(RunnerPrepare, CheckersPrepareEachSceneOnceInTheHostBeforeTheTrialsFork) {
+  // Two scenes, two trials each, every trial in its own forked worker: each check sees both
+  // scenes prepared, by the host (an ancestor), and none prepared again in the worker.
+  test::TempDir dir;
+  test::write_test_gripper(dir);
+  const std::string scene = std::string(GRASPBENCH_SOURCE_DIR) + "/objects/scenes/table_single.yaml";
+  const std::string box = std::string(GRASPBENCH_SOURCE_DIR) + "/objects/box/object.yaml";
+  const fs::path file = dir.write(
+      "exp.yaml", "name: prepare_test\nseed: 3\ntrials: 2\ngripper: gripper.yaml\n"
+                  "scenes:\n  - {file: " + scene + "}\n  - {file: " + scene + ", object: " + box + "}\n"
+                  "pipeline:\n  sensor: {plugin: depth_camera}\n  segmenter: {plugin: table_segmenter}\n"
+                  "  grasp:\n    - {plugin: misbehaving_synthesizer, label: good}\n"
+                  "  checker: {plugin: prepare_probe_checker}\n");
+  Registry registry(test::test_plugin_path());
+  RunOptions options;
+  options.out_dir = dir.path() / "out";
+  options.quiet = true;
+  const RunSummary summary = run_experiment(load_experiment(file, registry), registry, options);
+  const auto records = read_jsonl(summary.results_file);
+  ASSERT_EQ(records.size(), 4u);
+  for (const auto& r : records) {
+    ASSERT_EQ(r["status"], "ok") << r.dump();
+    const json& values = r["stages"]["checker"]["checks"][0]["diagnostics"]["values"];
+    EXPECT_EQ(values["prepared_scenes"], 2) << r["id"];
+    EXPECT_EQ(values["prepared_in_an_ancestor"], 1) << r["id"];
+  }
+}
+
 }  // namespace
 }  // namespace graspbench

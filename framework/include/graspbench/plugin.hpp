@@ -14,7 +14,7 @@
 #include <vector>
 
 /// Bumped whenever a public type or interface used across the plugin boundary changes layout.
-#define GRASPBENCH_ABI_VERSION 2
+#define GRASPBENCH_ABI_VERSION 3
 
 namespace graspbench {
 

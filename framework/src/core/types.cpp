@@ -32,6 +32,7 @@ GraspSynthesizer::~GraspSynthesizer() = default;
 MotionPlanner::~MotionPlanner() = default;
 RobotBackend::~RobotBackend() = default;
 GraspChecker::~GraspChecker() = default;
+void GraspChecker::prepare(const Scene& /*scene*/) {}
 
 const char* to_string(Status status) {
   switch (status) {

@@ -438,6 +438,36 @@ Shard parse_shard(const std::string& text) {
   return shard;
 }
 
+/// Each checker's prepare() on one sample of every scene the run still has trials of, in the host
+/// before the workers fork, so that what it caches (e.g. convex decompositions) is inherited.
+void prepare_checkers(const PipelinePlugins& plugins, const std::vector<detail::TrialUnit>& units, bool quiet) {
+  std::vector<const SceneFile*> scenes;
+  for (const auto& unit : units) {
+    if (unit.scene_file && std::find(scenes.begin(), scenes.end(), unit.scene_file) == scenes.end()) {
+      scenes.push_back(unit.scene_file);
+    }
+  }
+  if (scenes.empty() || plugins.checkers.empty()) return;
+  if (!quiet) {
+    std::cerr << "preparing " << plugins.checkers.size() << " checker(s) on " << scenes.size() << " scene(s)\n";
+  }
+  for (const SceneFile* scene_file : scenes) {
+    Rng rng(0);  // a sample for its objects only: the trials draw their own poses
+    Scene scene;
+    try {
+      scene = scene_file->sample(rng);
+    } catch (const std::exception&) {
+      continue;  // the trials record the same error
+    }
+    for (const auto& checker : plugins.checkers) {
+      try {
+        checker.plugin->prepare(scene);
+      } catch (const std::exception&) {
+      }
+    }
+  }
+}
+
 int default_jobs() {
   const unsigned cores = std::thread::hardware_concurrency();
   return cores == 0 ? 1 : static_cast<int>(cores);
@@ -480,6 +510,7 @@ RunSummary run_experiment(const Experiment& e, const Registry& registry, const R
   const std::string hash = print.hash();
 
   const auto units = plan_trials(e, trials, scene_files, options.shard, done, &summary.records_skipped);
+  prepare_checkers(plugins, units, options.quiet);
   detail::Progress progress(record_count(e, trials, options.shard), options.quiet);
   progress.skip(summary.records_skipped);
   AppendFile out(summary.results_file);

@@ -1102,6 +1102,11 @@ RigidGripperSpec rigid_gripper_spec(const CheckConfig& c) {
   return spec;
 }
 
+void prepare_scene(const CheckConfig& config, const Scene& scene) {
+  if (scene.target_object < 0 || scene.target_object >= static_cast<int>(scene.objects.size())) return;
+  (void)cached_decomposition(scene.objects[static_cast<std::size_t>(scene.target_object)].model, config.decomposition);
+}
+
 CheckResult run_check(const CheckConfig& config, const CheckRequest& request, Rng& rng) {
   using Clock = std::chrono::steady_clock;
   auto seconds_since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };

@@ -145,4 +145,8 @@ std::vector<ColliderBox> gripper_collision_boxes(const CheckConfig& config, cons
 /// Runs one check. Never throws: failures come back as status error / invalid_input.
 CheckResult run_check(const CheckConfig& config, const CheckRequest& request, Rng& rng);
 
+/// The scene's target decomposed into the in-process cache (GraspChecker::prepare): the host
+/// calls it before forking the trials, which then inherit the decomposition.
+void prepare_scene(const CheckConfig& config, const Scene& scene);
+
 }  // namespace graspbench::bullet_check

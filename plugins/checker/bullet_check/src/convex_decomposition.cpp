@@ -432,7 +432,9 @@ std::uint64_t mesh_hash(const Mesh& mesh) {
 }
 
 std::shared_ptr<const ConvexDecomposition> cached_decomposition(const ObjectModel& model,
-                                                                const DecompositionConfig& config) {
+                                                                const DecompositionConfig& config,
+                                                                bool* was_cached) {
+  if (was_cached) *was_cached = false;
   // Key: content of whatever the decomposition is computed from, plus the config.
   std::uint64_t key;
   if (!model.convex_pieces_object.empty()) {
@@ -462,7 +464,10 @@ std::shared_ptr<const ConvexDecomposition> cached_decomposition(const ObjectMode
   {
     std::lock_guard<std::mutex> lock(mutex);
     auto it = cache.find(key);
-    if (it != cache.end()) return it->second;
+    if (it != cache.end()) {
+      if (was_cached) *was_cached = true;
+      return it->second;
+    }
   }
   auto d = std::make_shared<const ConvexDecomposition>(
       model.convex_pieces_object.empty() ? decompose_mesh(model.mesh_object, config)

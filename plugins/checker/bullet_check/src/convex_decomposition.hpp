@@ -69,9 +69,11 @@ ConvexDecomposition from_pieces(const std::vector<std::vector<Eigen::Vector3d>>&
 std::vector<Eigen::Vector3d> farthest_point_subset(const std::vector<Eigen::Vector3d>& points, int count);
 
 /// The decomposition of `model` (its own pieces when it has them, else decompose_mesh), cached in
-/// process by mesh content and config so each object is decomposed once.
+/// process by mesh content and config so each object is decomposed once. `was_cached`, when
+/// given, is set to whether it came from the cache.
 std::shared_ptr<const ConvexDecomposition> cached_decomposition(const ObjectModel& model,
-                                                                const DecompositionConfig& config);
+                                                                const DecompositionConfig& config,
+                                                                bool* was_cached = nullptr);
 
 /// 64-bit FNV-1a hash of a mesh's vertices and triangles (the cache key).
 std::uint64_t mesh_hash(const Mesh& mesh);

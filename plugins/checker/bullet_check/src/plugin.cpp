@@ -10,6 +10,8 @@ namespace {
 class BulletCheck final : public GraspChecker {
  public:
   explicit BulletCheck(const ParamSet& params) : config_(config_from_params(params)) {}
+  void prepare(const Scene& scene) override { prepare_scene(config_, scene); }
+
   CheckResult check(const CheckRequest& request, Rng& rng) override {
     // run_check catches everything itself; this guard is for allocation failures around it.
     try {

@@ -1,3 +1,4 @@
+#include "bullet_checker.hpp"
 #include "convex_decomposition.hpp"
 #include "test_support.hpp"
 
@@ -227,6 +228,21 @@ TEST(ConvexDecomposition, PitcherLikeHandleStaysOpenBesideALargeBody) {
   // A pitcher: a 120 mm body 200 mm tall (its 5 % is far more than the opening's volume) and a
   // thick handle of 12 pieces around a 60 mm opening, as V-HACD gives.
   expect_handle_stays_open(0.06, 0.2, 0.03, 0.045, 0.025, 12);
+}
+
+TEST(ConvexDecomposition, PreparedSceneTargetIsDecomposedOnceAndCached) {
+  // prepare_scene (the host's GraspChecker::prepare) leaves the target's decomposition in the
+  // cache a forked trial inherits; an object nobody prepared is decomposed on first use.
+  const CheckConfig config;
+  Scene scene = testing::table_scene(make_object("prep_box", make_box_mesh(Eigen::Vector3d(0.031, 0.047, 0.083)), 0.2, 0.8),
+                                     Eigen::Isometry3d::Identity());
+  prepare_scene(config, scene);
+  bool was_cached = false;
+  (void)cached_decomposition(scene.objects[0].model, config.decomposition, &was_cached);
+  EXPECT_TRUE(was_cached);
+  const ObjectModel other = make_object("unprepared_box", make_box_mesh(Eigen::Vector3d(0.029, 0.043, 0.089)), 0.2, 0.8);
+  (void)cached_decomposition(other, config.decomposition, &was_cached);
+  EXPECT_FALSE(was_cached);
 }
 
 }  // namespace

@@ -1,0 +1,1 @@
+graspbench_add_plugin(prepare_probe_checker SOURCES prepare_probe_checker.cpp)
