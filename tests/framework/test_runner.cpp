@@ -132,6 +132,7 @@ TEST(RunnerPrepare, CheckersPrepareEachSceneOnceInTheHostBeforeTheTrialsFork) {
   RunOptions options;
   options.out_dir = dir.path() / "out";
   options.quiet = true;
+  options.jobs = 2;  // the scenes are prepared on two threads
   const RunSummary summary = run_experiment(load_experiment(file, registry), registry, options);
   const auto records = read_jsonl(summary.results_file);
   ASSERT_EQ(records.size(), 4u);

@@ -60,9 +60,10 @@ class GraspChecker : public Plugin {
   /// Called by the host once for every scene of a run, on a sample of it, before any trial's
   /// worker is forked. Work that depends only on the scene's objects (their meshes, never their
   /// sampled poses), such as a convex decomposition, done here is inherited by every worker
-  /// instead of being redone in each trial. It must leave check() with the same results, draw no
-  /// randomness and may be slow; what it throws is ignored (the trials meet the same error and
-  /// record it). The default does nothing.
+  /// instead of being redone in each trial. It must leave check() with the same results and draw
+  /// no randomness; it may be slow, and is called from up to --jobs threads at once (for
+  /// different scenes). What it throws is ignored (the trials meet the same error and record it).
+  /// The default does nothing.
   virtual void prepare(const Scene& scene);
 };
 

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <deque>
 #include <fstream>
@@ -440,7 +441,9 @@ Shard parse_shard(const std::string& text) {
 
 /// Each checker's prepare() on one sample of every scene the run still has trials of, in the host
 /// before the workers fork, so that what it caches (e.g. convex decompositions) is inherited.
-void prepare_checkers(const PipelinePlugins& plugins, const std::vector<detail::TrialUnit>& units, bool quiet) {
+/// Scenes are prepared on up to `jobs` threads, all joined before any fork.
+void prepare_checkers(const PipelinePlugins& plugins, const std::vector<detail::TrialUnit>& units, int jobs,
+                      bool quiet) {
   std::vector<const SceneFile*> scenes;
   for (const auto& unit : units) {
     if (unit.scene_file && std::find(scenes.begin(), scenes.end(), unit.scene_file) == scenes.end()) {
@@ -451,21 +454,23 @@ void prepare_checkers(const PipelinePlugins& plugins, const std::vector<detail::
   if (!quiet) {
     std::cerr << "preparing " << plugins.checkers.size() << " checker(s) on " << scenes.size() << " scene(s)\n";
   }
-  for (const SceneFile* scene_file : scenes) {
-    Rng rng(0);  // a sample for its objects only: the trials draw their own poses
-    Scene scene;
-    try {
-      scene = scene_file->sample(rng);
-    } catch (const std::exception&) {
-      continue;  // the trials record the same error
-    }
-    for (const auto& checker : plugins.checkers) {
+  std::atomic<std::size_t> next{0};
+  auto prepare_some = [&]() {
+    for (std::size_t i = next++; i < scenes.size(); i = next++) {
       try {
-        checker.plugin->prepare(scene);
+        Rng rng(0);  // a sample for its objects only: the trials draw their own poses
+        const Scene scene = scenes[i]->sample(rng);
+        for (const auto& checker : plugins.checkers) checker.plugin->prepare(scene);
       } catch (const std::exception&) {
+        // The trials meet the same error and record it.
       }
     }
-  }
+  };
+  std::vector<std::thread> threads;
+  const std::size_t count = std::min(scenes.size(), static_cast<std::size_t>(std::max(1, jobs)));
+  for (std::size_t t = 1; t < count; ++t) threads.emplace_back(prepare_some);
+  prepare_some();
+  for (auto& thread : threads) thread.join();
 }
 
 int default_jobs() {
@@ -510,7 +515,8 @@ RunSummary run_experiment(const Experiment& e, const Registry& registry, const R
   const std::string hash = print.hash();
 
   const auto units = plan_trials(e, trials, scene_files, options.shard, done, &summary.records_skipped);
-  prepare_checkers(plugins, units, options.quiet);
+  const int jobs = std::max(1, options.jobs.value_or(default_jobs()));
+  prepare_checkers(plugins, units, jobs, options.quiet);
   detail::Progress progress(record_count(e, trials, options.shard), options.quiet);
   progress.skip(summary.records_skipped);
   AppendFile out(summary.results_file);
@@ -528,7 +534,7 @@ RunSummary run_experiment(const Experiment& e, const Registry& registry, const R
                                            std::to_string(record.value("trial", -1)) + " " +
                                            record.value("synthesizer", "-") + ": " + record.value("status", "?"));
                            });
-  scheduler.run(units, std::max(1, options.jobs.value_or(default_jobs())));
+  scheduler.run(units, jobs);
   progress.finish();
   out.sync();
   // With --resume, failures recorded by an earlier run count too.

@@ -5,10 +5,14 @@
 
 #include <unistd.h>
 
+#include <atomic>
+
 namespace {
 
-pid_t prepared_by_pid = 0;  // inherited by forked workers, like any cache a real checker fills
-int prepared_scenes = 0;
+// Inherited by forked workers, like any cache a real checker fills; atomic because the host
+// prepares scenes on several threads.
+std::atomic<pid_t> prepared_by_pid{0};
+std::atomic<int> prepared_scenes{0};
 
 class PrepareProbe final : public graspbench::GraspChecker {
  public:
@@ -20,8 +24,9 @@ class PrepareProbe final : public graspbench::GraspChecker {
   graspbench::CheckResult check(const graspbench::CheckRequest&, graspbench::Rng&) override {
     graspbench::CheckResult r;
     r.outcome = graspbench::CheckOutcome::success;
-    r.diagnostics.values["prepared_scenes"] = prepared_scenes;
-    r.diagnostics.values["prepared_in_an_ancestor"] = prepared_by_pid != 0 && prepared_by_pid != ::getpid() ? 1 : 0;
+    const pid_t by = prepared_by_pid.load();
+    r.diagnostics.values["prepared_scenes"] = prepared_scenes.load();
+    r.diagnostics.values["prepared_in_an_ancestor"] = by != 0 && by != ::getpid() ? 1 : 0;
     return r;
   }
 };
