@@ -101,7 +101,7 @@ btScalar Sse2ConstraintSolver::solve_rigid_iteration(int iteration, btTypedConst
     btSolverConstraint& row = m_tmpSolverNonContactConstraintPool[m_orderNonContactConstraintPool[j]];
     if (iteration < row.m_overrideNumSolverIterations) generic(row);
   }
-  if (iteration >= info.m_numIterations) return residual;
+  if (iteration >= info.m_numIterations) return btMax(residual, btScalar(0));
   for (int j = 0; j < constraint_count; ++j) {
     if (!constraints[j]->isEnabled()) continue;
     const int a = getOrInitSolverBody(constraints[j]->getRigidBodyA(), info.m_timeStep);
@@ -132,7 +132,9 @@ btScalar Sse2ConstraintSolver::solve_rigid_iteration(int iteration, btTypedConst
     row.m_upperLimit = magnitude;
     generic(row);
   }
-  return residual;
+  // btMultiBodyConstraintSolver folds in its (empty) multibody rows as btMax(residual, 0), which
+  // turns a NaN residual into 0: the same here, so even a diverged step stops as it did.
+  return btMax(residual, btScalar(0));
 }
 #endif
 
