@@ -66,7 +66,9 @@ TEST(RngDraws, UniformIndexIsUnbiasedAndInRange) {
       ASSERT_LT(k, n);
       ++bins[k * bins.size() / n];
     }
-    if (n > 1) EXPECT_LT(chi_square(bins, kDraws), chi_square_limit(int(bins.size()) - 1)) << n;
+    if (n > 1) {
+      EXPECT_LT(chi_square(bins, kDraws), chi_square_limit(int(bins.size()) - 1)) << n;
+    }
   }
   // n just above 2^63: plain modulo would put 2/3 of the draws in the lower half (k < 2^62 ...);
   // an unbiased draw lands below n/2 half of the time.
