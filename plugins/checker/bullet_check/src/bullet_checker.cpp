@@ -425,14 +425,14 @@ class GraspWorld : public btMultiBodyDynamicsWorld {
   std::vector<char> kept_;
 };
 
-/// Everything Bullet needs for one check. Built fresh per check, so no state carries over and
-/// a run depends on its inputs only (determinism).
 // A hull takes the table's half-space path only while all its vertices are this far inside the
 // top face's edges and less than this below its plane: more than any penetration of a resting or
 // pushed piece (the solver holds them near the 1 mm margin), so the top face is then the box's
 // nearest feature and its normal the contact normal (table_contact.hpp).
 constexpr double kTableEdgeGuard_m = 0.01;
 
+/// Everything Bullet needs for one check. Built fresh per check, so no state carries over and
+/// a run depends on its inputs only (determinism).
 class Sim {
  public:
   explicit Sim(const CheckConfig& config) : config_(config) {
@@ -696,10 +696,7 @@ class Sim {
     }
     hold_fingers_open();
     set_gantry(0.0, 0.0, 0.0, 0.0);
-    btAlignedObjectArray<btQuaternion> q_scratch;
-    btAlignedObjectArray<btVector3> v_scratch;
-    gripper_->forwardKinematics(q_scratch, v_scratch);
-    gripper_->updateCollisionObjectWorldTransforms(q_scratch, v_scratch);
+    update_gripper_transforms();
   }
 
   /// The under-actuated hand in maximal coordinates (rigid_gripper.hpp): a kinematic palm on
@@ -783,6 +780,13 @@ class Sim {
     object_->getCollisionShape()->getBoundingSphere(centre, radius);
     return object_->getLinearVelocity().length() + object_->getAngularVelocity().length() * (centre.length() + radius);
   }
+  /// The multibody's links and colliders where its joint positions now put them.
+  void update_gripper_transforms() {
+    btAlignedObjectArray<btQuaternion> q_scratch;
+    btAlignedObjectArray<btVector3> v_scratch;
+    gripper_->forwardKinematics(q_scratch, v_scratch);
+    gripper_->updateCollisionObjectWorldTransforms(q_scratch, v_scratch);
+  }
   /// The palm at rest at `approach_m` along z_G, gantry targets there: the state a clear
   /// approach ends in, without simulating it.
   void place_palm_at_rest(double approach_m) {
@@ -790,10 +794,7 @@ class Sim {
     gripper_->setJointPos(kPalmLink, btScalar(approach_m));
     for (int l = 0; l < gripper_->getNumLinks(); ++l) gripper_->setJointVel(l, 0);
     set_gantry(0.0, 0.0, approach_m, 0.0);
-    btAlignedObjectArray<btQuaternion> q_scratch;
-    btAlignedObjectArray<btVector3> v_scratch;
-    gripper_->forwardKinematics(q_scratch, v_scratch);
-    gripper_->updateCollisionObjectWorldTransforms(q_scratch, v_scratch);
+    update_gripper_transforms();
   }
   /// Where the simulated approach has the palm after `steps` steps of its schedule (targets
   /// i dt speed_mps, i = 1, 2, ...): the kinematic palm is on its path, at the last target; the
@@ -811,10 +812,7 @@ class Sim {
     gripper_->setJointPos(kPalmLink, btScalar(q_m));
     gripper_->setJointVel(kPalmLink, btScalar(speed_mps));
     set_gantry(0.0, 0.0, steps * dt * speed_mps, speed_mps);  // as the approach loop sets them
-    btAlignedObjectArray<btQuaternion> q_scratch;
-    btAlignedObjectArray<btVector3> v_scratch;
-    gripper_->forwardKinematics(q_scratch, v_scratch);
-    gripper_->updateCollisionObjectWorldTransforms(q_scratch, v_scratch);
+    update_gripper_transforms();
   }
   /// Palm (grasp-frame origin) displacement from the base, base axes [m].
   Eigen::Vector3d gantry_displacement_base() const {
@@ -1020,16 +1018,18 @@ std::string gripper_problem(const GripperModel& g) {
   return o.str();
 }
 
-/// True when the volume every gripper collider sweeps on the approach (the palm translating
-/// along z_G from the pre-grasp pose to the grasp) clears the table, the obstacles and the object
-/// by `approach_skip_clearance_m`, by any positive `approach_contact_tolerance_m`, and by how far
-/// the object could move at its present speed over the approach (`approach_s`). Records the
-/// measured clearance (capped at 0.1 m) as `approach_clearance_m`.
+/// What the approach's swept volume must clear everything by [m]: `approach_skip_clearance_m`,
+/// any positive `approach_contact_tolerance_m`, and how far the object could move at its present
+/// speed over the approach (`approach_s`).
 double approach_required_clearance_m(const CheckConfig& config, const Sim& sim, double approach_s) {
   return config.approach_skip_clearance_m + std::max(0.0, config.approach_contact_tolerance_m) +
          sim.object_speed_bound_mps() * approach_s;
 }
 
+/// True when the volume every gripper collider sweeps on the approach (the palm translating
+/// along z_G from the pre-grasp pose to the grasp) clears the table, the obstacles and the object
+/// by approach_required_clearance_m. Records the measured clearance (capped at 0.1 m) as
+/// `approach_clearance_m`.
 bool approach_sweep_is_clear(const CheckConfig& config, const Sim& sim, double approach_s, Diagnostics& diag) {
   if (!(config.approach_skip_clearance_m > 0)) return false;
   const auto sweep =
@@ -1038,9 +1038,10 @@ bool approach_sweep_is_clear(const CheckConfig& config, const Sim& sim, double a
   return sweep.clear;
 }
 
-/// How many steps of the approach's schedule (palm targets i dt approach_speed_mps, moving) can be skipped: the most after which the palm, where the simulated
-/// approach has it, has swept a volume that clears everything as approach_sweep_is_clear asks,
-/// and is still moving (at most `moving_steps` - 1). Records the clearance tests it took.
+/// How many steps of the approach's schedule (palm targets i dt approach_speed_mps, moving) can
+/// be skipped: the most after which the palm, where the simulated approach has it, has swept a
+/// volume that clears everything as approach_sweep_is_clear asks, and is still moving (at most
+/// `moving_steps` - 1). Records the clearance tests it took.
 int approach_clear_prefix_steps(const CheckConfig& config, const Sim& sim, double approach_s, double dt,
                                 int moving_steps, Diagnostics& diag) {
   const double step_m = dt * config.approach_speed_mps;
